@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.22)
+project(tss_inverse VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Two-timescale inverse simulation of rotorcraft maneuvers")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TSS_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(TSS_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TSS_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+option(TSS_BUILD_APPS "Build the tss_inverse command" ON)
+
+include(GNUInstallDirs)
+include(cmake/Dependencies.cmake)
+include(cmake/Warnings.cmake)
+
+# Where the shipped models live: the build tree for tests, the install tree for users.
+set(TSS_DATA_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/tss_inverse")
+
+add_library(tss_inverse
+  src/io/input_error.cpp
+  src/io/model_file.cpp
+  src/io/builtin_models.cpp
+  src/sim/cvode_integrator.cpp)
+add_library(tss_inverse::tss_inverse ALIAS tss_inverse)
+target_include_directories(tss_inverse PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(tss_inverse
+  PUBLIC Eigen3::Eigen
+  PRIVATE yaml-cpp SUNDIALS::cvode SUNDIALS::nvecserial)
+target_compile_definitions(tss_inverse PRIVATE
+  TSS_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  TSS_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/tss_inverse")
+tss_set_warnings(tss_inverse)
+set_target_properties(tss_inverse PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME tss_inverse)
+
+if(TSS_BUILD_APPS)
+  add_subdirectory(apps/tss_inverse)
+endif()
+if(TSS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TSS_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+include(cmake/Install.cmake)

@@ -1,0 +1,13 @@
+# All dependencies are Debian packages (see scripts/setup); nothing is downloaded.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial)
+if(TSS_BUILD_APPS)
+  find_package(CLI11 REQUIRED)
+endif()
+if(TSS_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(TSS_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()

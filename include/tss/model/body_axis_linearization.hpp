@@ -1,0 +1,75 @@
+#pragma once
+// Linearisation in Padfield's body-axis form: states (u, w, q, theta, v, p, phi, r), rows
+// (X, Z, M, theta_dot, Y, L, phi_dot, N), controls in native order. Derived from the 12-state
+// model through the exact kinematics v_B_dot = R_IB^T V_I_dot - omega x v_B, so comparing
+// it with a published table tests the whole nonlinear model, not a re-statement of it.
+#include "tss/core/rotation.hpp"
+#include "tss/model/helisim_table.hpp"
+#include "tss/model/rigid_body.hpp"
+
+namespace tss::model {
+
+using BodyState8 = Eigen::Matrix<double, helisim::kTableSize, 1>;
+
+// Body-axis derivative of the 8 Padfield states at heading psi (the heading is ignorable).
+template <typename Model>
+BodyState8 body_axis_derivative(const Model& model, const BodyState8& y, double psi_rad,
+                                const core::Control& u) {
+  using namespace helisim;
+  core::Vector3<double> v_B(y(kTu), y(kTv), y(kTw));
+  core::Vector3<double> omega_B(y(kTp), y(kTq), y(kTr));
+  const core::Matrix3<double> R_IB = core::dcm_IB(y(kTphi), y(kTtheta), psi_rad);
+  core::State x = core::State::Zero();
+  core::velocity_I(x) = R_IB * v_B;
+  core::rates_B(x) = omega_B;
+  x(core::kPhi) = y(kTphi);
+  x(core::kTheta) = y(kTtheta);
+  x(core::kPsi) = psi_rad;
+  const core::State xdot = model.derivative(x, u);
+  const core::Vector3<double> v_B_dot =
+      R_IB.transpose() * core::velocity_I(xdot) - omega_B.cross(v_B);
+  BodyState8 ydot;
+  ydot(kTu) = v_B_dot(0);
+  ydot(kTv) = v_B_dot(1);
+  ydot(kTw) = v_B_dot(2);
+  ydot(kTp) = xdot(core::kP);
+  ydot(kTq) = xdot(core::kQ);
+  ydot(kTr) = xdot(core::kR);
+  ydot(kTphi) = xdot(core::kPhi);
+  ydot(kTtheta) = xdot(core::kTheta);
+  return ydot;
+}
+
+struct BodyAxisLinearization {
+  helisim::TableA A;
+  helisim::TableB B;  // native control order (theta_0, theta_1s, theta_1c, theta_0tr)
+};
+
+template <typename Model>
+BodyAxisLinearization linearize_body_axes(const Model& model, const core::State& trim_state,
+                                          const core::Control& trim_control, double h = 1e-6) {
+  using namespace helisim;
+  const core::Vector3<double> v_B = velocity_B(trim_state);
+  BodyState8 y0;
+  y0 << v_B(0), v_B(2), trim_state(core::kQ), trim_state(core::kTheta), v_B(1),
+      trim_state(core::kP), trim_state(core::kPhi), trim_state(core::kR);
+  const double psi = trim_state(core::kPsi);
+  BodyAxisLinearization lin;
+  for (int j = 0; j < kTableSize; ++j) {
+    BodyState8 yp = y0, ym = y0;
+    yp(j) += h;
+    ym(j) -= h;
+    lin.A.col(j) = (body_axis_derivative(model, yp, psi, trim_control) -
+                    body_axis_derivative(model, ym, psi, trim_control)) / (2.0 * h);
+  }
+  for (int role = 0; role < core::kControlSize; ++role) {
+    core::Control up = trim_control, um = trim_control;
+    up(role) += h;
+    um(role) -= h;
+    lin.B.col(kNativeOfRole[role]) = (body_axis_derivative(model, y0, psi, up) -
+                                      body_axis_derivative(model, y0, psi, um)) / (2.0 * h);
+  }
+  return lin;
+}
+
+}  // namespace tss::model

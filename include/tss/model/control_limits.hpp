@@ -1,0 +1,39 @@
+#pragma once
+// Control ranges in the model's native unit, and the fraction-of-full-range convention of
+// the paper's figures (-1..1 for delta_A, delta_B, delta_P; 0..1 for delta_C).
+#include <string>
+
+#include "tss/core/state.hpp"
+
+namespace tss::model {
+
+struct ControlLimits {
+  core::Control min = core::Control::Constant(-1.0);
+  core::Control max = core::Control::Constant(1.0);
+
+  bool contains(const core::Control& u, double tolerance = 0.0) const {
+    return ((u - min).array() >= -tolerance).all() && ((max - u).array() >= -tolerance).all();
+  }
+  // Index of the first control outside its range, or -1.
+  int first_violation(const core::Control& u, double tolerance = 0.0) const {
+    for (int i = 0; i < core::kControlSize; ++i) {
+      if (u(i) < min(i) - tolerance || u(i) > max(i) + tolerance) return i;
+    }
+    return -1;
+  }
+  double fraction(int i, double value) const {
+    const double unit = (value - min(i)) / (max(i) - min(i));
+    return i == core::kDeltaC ? unit : 2.0 * unit - 1.0;
+  }
+  bool is_valid(std::string* why = nullptr) const {
+    for (int i = 0; i < core::kControlSize; ++i) {
+      if (!(min(i) < max(i))) {
+        if (why) *why = std::string(core::kControlNames[i]) + ": min must be below max";
+        return false;
+      }
+    }
+    return true;
+  }
+};
+
+}  // namespace tss::model

@@ -1,0 +1,89 @@
+#pragma once
+// The paper's model (Sec. IV): nonlinear rigid body, gravity and kinematics with
+// aerodynamic forces and moments linear in the deviations from a trimmed reference,
+//   F_aero/m = f_e + D_F * (v_B - v_e, omega_B, u - u_e),
+//   omega_dot_aero = D_M * (v_B - v_e, omega_B, u - u_e),  M_aero = I * omega_dot_aero,
+// where f_e balances gravity at the reference attitude.
+#include <string>
+#include <utility>
+
+#include "tss/core/rotation.hpp"
+#include "tss/model/control_limits.hpp"
+#include "tss/model/flight_condition.hpp"
+#include "tss/model/mass_properties.hpp"
+#include "tss/model/rigid_body.hpp"
+
+namespace tss::model {
+
+struct ModelOptions {
+  bool aerodynamics = true;  // false: a free rigid body (for conservation tests)
+  bool gravity = true;
+};
+
+// Immutable parameters; derivative() is a pure function of (x, u).
+class LinearAeroModel {
+ public:
+  LinearAeroModel(std::string name, MassProperties mass, double gravity_mps2,
+                  FlightCondition reference, ControlLimits limits, ModelOptions options = {})
+      : name_(std::move(name)),
+        mass_(mass),
+        gravity_mps2_(gravity_mps2),
+        reference_(std::move(reference)),
+        limits_(limits),
+        options_(options),
+        inertia_B_(mass.inertia_B()) {
+    // Specific force that balances gravity at the reference attitude.
+    const double cf = std::cos(reference_.phi_rad), sf = std::sin(reference_.phi_rad);
+    const double ct = std::cos(reference_.theta_rad), st = std::sin(reference_.theta_rad);
+    trim_specific_force_B_ << gravity_mps2_ * st, -gravity_mps2_ * sf * ct, -gravity_mps2_ * cf * ct;
+  }
+
+  const std::string& name() const { return name_; }
+  const MassProperties& mass_properties() const { return mass_; }
+  double gravity_mps2() const { return options_.gravity ? gravity_mps2_ : 0.0; }
+  const FlightCondition& reference() const { return reference_; }
+  const ControlLimits& limits() const { return limits_; }
+  const ModelOptions& options() const { return options_; }
+
+  // Body-axis aerodynamic force (N) and moment (N m).
+  template <typename Scalar>
+  void aerodynamics(const core::StateVector<Scalar>& x, const core::ControlVector<Scalar>& u,
+                    core::Vector3<Scalar>& force_B_N, core::Vector3<Scalar>& moment_B_Nm) const {
+    if (!options_.aerodynamics) {
+      force_B_N.setZero();
+      moment_B_Nm.setZero();
+      return;
+    }
+    Eigen::Matrix<Scalar, kAeroStateColumns, 1> dx;
+    dx.template head<3>() = velocity_B(x) - reference_.velocity_B_mps.template cast<Scalar>();
+    dx.template tail<3>() = core::rates_B(x);
+    const core::ControlVector<Scalar> du = u - reference_.controls.template cast<Scalar>();
+    const Eigen::Matrix<Scalar, kAeroRows, 1> y =
+        reference_.derivatives.state.template cast<Scalar>() * dx +
+        reference_.derivatives.control.template cast<Scalar>() * du;
+    force_B_N = Scalar(mass_.mass_kg) *
+                (trim_specific_force_B_.template cast<Scalar>() + y.template head<3>());
+    moment_B_Nm = inertia_B_.template cast<Scalar>() * y.template tail<3>();
+  }
+
+  // Paper eq. 5: x_dot = f(x, u).
+  template <typename Scalar>
+  core::StateVector<Scalar> derivative(const core::StateVector<Scalar>& x,
+                                       const core::ControlVector<Scalar>& u) const {
+    core::Vector3<Scalar> force_B_N, moment_B_Nm;
+    aerodynamics(x, u, force_B_N, moment_B_Nm);
+    return rigid_body_derivative(x, force_B_N, moment_B_Nm, mass_, gravity_mps2());
+  }
+
+ private:
+  std::string name_;
+  MassProperties mass_;
+  double gravity_mps2_;
+  FlightCondition reference_;
+  ControlLimits limits_;
+  ModelOptions options_;
+  core::Matrix3<double> inertia_B_;
+  core::Vector3<double> trim_specific_force_B_;
+};
+
+}  // namespace tss::model

@@ -1,0 +1,54 @@
+#pragma once
+// Nonlinear rigid-body equations of the paper, eqs. 1-4, for flat Earth and no wind.
+#include "tss/core/rotation.hpp"
+#include "tss/core/state.hpp"
+#include "tss/model/mass_properties.hpp"
+
+namespace tss::model {
+
+// Angular acceleration from eq. 3: I * omega_dot = M_B - omega x (I * omega), written out
+// with the product of inertia Ixz.
+template <typename Scalar>
+core::Vector3<Scalar> angular_acceleration_B(const core::Vector3<Scalar>& omega_B,
+                                             const core::Vector3<Scalar>& moment_B_Nm,
+                                             const MassProperties& mp) {
+  const Scalar p = omega_B(0), q = omega_B(1), r = omega_B(2);
+  const Scalar Jx(mp.Ixx_kgm2), Jy(mp.Iyy_kgm2), Jz(mp.Izz_kgm2), Jxz(mp.Ixz_kgm2);
+  const Scalar det = Jx * Jz - Jxz * Jxz;
+  const Scalar Ap = Jxz * p * q + (Jy - Jz) * q * r + moment_B_Nm(0);
+  const Scalar Ar = -Jxz * q * r + (Jx - Jy) * p * q + moment_B_Nm(2);
+  core::Vector3<Scalar> omega_dot;
+  omega_dot << (Ap * Jz + Ar * Jxz) / det,
+      (Jxz * (r * r - p * p) + (Jz - Jx) * p * r + moment_B_Nm(1)) / Jy,
+      (Ar * Jx + Ap * Jxz) / det;
+  return omega_dot;
+}
+
+// Full state derivative (eqs. 1-4) given the aerodynamic force and moment in body axes.
+template <typename Scalar>
+core::StateVector<Scalar> rigid_body_derivative(const core::StateVector<Scalar>& x,
+                                                const core::Vector3<Scalar>& force_B_N,
+                                                const core::Vector3<Scalar>& moment_B_Nm,
+                                                const MassProperties& mp, double gravity_mps2) {
+  using namespace tss::core;
+  const Scalar phi = x(kPhi), theta = x(kTheta), psi = x(kPsi);
+  const Matrix3<Scalar> R_IB = dcm_IB(phi, theta, psi);
+  const Vector3<Scalar> omega_B = rates_B(x);
+
+  StateVector<Scalar> xdot;
+  velocity_I(xdot) = R_IB * force_B_N / Scalar(mp.mass_kg);  // eq. 1
+  xdot(kVD) += Scalar(gravity_mps2);
+  rates_B(xdot) = angular_acceleration_B(omega_B, moment_B_Nm, mp);  // eq. 3
+  euler(xdot) = euler_rate_matrix(phi, theta) * omega_B;              // eq. 4
+  position_I(xdot) = velocity_I(x);                                   // eq. 2
+  return xdot;
+}
+
+// Body-axis velocity v_B = R_IB^T V_I.
+template <typename Scalar>
+core::Vector3<Scalar> velocity_B(const core::StateVector<Scalar>& x) {
+  return core::dcm_IB(x(core::kPhi), x(core::kTheta), x(core::kPsi)).transpose() *
+         core::velocity_I(x);
+}
+
+}  // namespace tss::model

@@ -1,0 +1,117 @@
+// Loading of helicopter model files; see data/models/*.yaml for the format.
+#include "tss/io/model_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "tss/core/units.hpp"
+#include "yaml_fields.hpp"
+
+namespace tss::io {
+
+namespace {
+
+// Native control names in the file, in role order (delta_A, delta_B, delta_C, delta_P).
+constexpr const char* kNativeNameOfRole[core::kControlSize] = {"theta_1c", "theta_1s", "theta_0",
+                                                               "theta_0tr"};
+
+core::Control native_controls_deg(const detail::FieldReader& r, const YAML::Node& node,
+                                  const std::string& field) {
+  if (!node.IsMap()) r.fail(node, field + ": expected a mapping of theta_0, theta_1s, theta_1c, theta_0tr");
+  r.reject_unknown_keys(node, {"theta_0", "theta_1s", "theta_1c", "theta_0tr"}, field);
+  core::Control u;
+  for (int role = 0; role < core::kControlSize; ++role) {
+    const std::string key = kNativeNameOfRole[role];
+    u(role) = core::deg_to_rad(r.number(r.require(node, key, field + "." + key), field + "." + key));
+  }
+  return u;
+}
+
+model::ControlLimits control_limits(const detail::FieldReader& r, const YAML::Node& node) {
+  const std::string field = "control_limits_deg";
+  if (!node.IsMap()) r.fail(node, field + ": expected a mapping");
+  r.reject_unknown_keys(node, {"theta_0", "theta_1s", "theta_1c", "theta_0tr"}, field);
+  model::ControlLimits limits;
+  for (int role = 0; role < core::kControlSize; ++role) {
+    const std::string key = field + "." + kNativeNameOfRole[role];
+    const YAML::Node range = r.require(node, kNativeNameOfRole[role], key);
+    if (!range.IsSequence() || range.size() != 2) r.fail(range, key + ": expected [min, max]");
+    limits.min(role) = core::deg_to_rad(r.number(range[0], key + "[min]"));
+    limits.max(role) = core::deg_to_rad(r.number(range[1], key + "[max]"));
+    if (!(limits.min(role) < limits.max(role))) {
+      r.fail(range, key + ": min (" + range[0].Scalar() + ") must be below max (" +
+                        range[1].Scalar() + ")");
+    }
+  }
+  return limits;
+}
+
+}  // namespace
+
+model::Helicopter parse_model(const std::string& yaml_text, const std::string& file_label) {
+  const detail::FieldReader r{file_label};
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(file_label, e.mark.line + 1,
+                     "YAML syntax error at column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+  if (!root.IsMap()) throw InputError(file_label, 1, "expected a mapping at the top level");
+  r.reject_unknown_keys(root, {"name", "source", "gravity_mps2", "mass_kg", "inertia_kgm2",
+                               "control_limits_deg", "flight_conditions"}, "");
+
+  model::Helicopter heli;
+  heli.name = r.require(root, "name", "name").as<std::string>();
+  if (root["source"]) heli.source = root["source"].as<std::string>();
+  if (root["gravity_mps2"]) heli.gravity_mps2 = r.positive(root["gravity_mps2"], "gravity_mps2");
+  heli.mass.mass_kg = r.positive(r.require(root, "mass_kg", "mass_kg"), "mass_kg");
+
+  const YAML::Node inertia = r.require(root, "inertia_kgm2", "inertia_kgm2");
+  r.reject_unknown_keys(inertia, {"Ixx", "Iyy", "Izz", "Ixz"}, "inertia_kgm2");
+  heli.mass.Ixx_kgm2 = r.positive(r.require(inertia, "Ixx", "inertia_kgm2.Ixx"), "inertia_kgm2.Ixx");
+  heli.mass.Iyy_kgm2 = r.positive(r.require(inertia, "Iyy", "inertia_kgm2.Iyy"), "inertia_kgm2.Iyy");
+  heli.mass.Izz_kgm2 = r.positive(r.require(inertia, "Izz", "inertia_kgm2.Izz"), "inertia_kgm2.Izz");
+  heli.mass.Ixz_kgm2 = r.number(r.require(inertia, "Ixz", "inertia_kgm2.Ixz"), "inertia_kgm2.Ixz");
+  if (!heli.mass.is_valid()) r.fail(inertia, "inertia_kgm2: Ixx * Izz must exceed Ixz^2");
+
+  heli.limits = control_limits(r, r.require(root, "control_limits_deg", "control_limits_deg"));
+
+  const YAML::Node conditions = r.require(root, "flight_conditions", "flight_conditions");
+  if (!conditions.IsSequence() || conditions.size() == 0) {
+    r.fail(conditions, "flight_conditions: expected a non-empty list");
+  }
+  for (std::size_t i = 0; i < conditions.size(); ++i) {
+    const YAML::Node fc = conditions[i];
+    const std::string where = "flight_conditions[" + std::to_string(i + 1) + "]";
+    if (!fc.IsMap()) r.fail(fc, where + ": expected a mapping");
+    r.reject_unknown_keys(fc, {"speed_kt", "trim_controls_deg", "A", "B"}, where);
+    model::helisim::Table table;
+    const YAML::Node speed = r.require(fc, "speed_kt", where + ".speed_kt");
+    table.speed_mps = core::knots_to_mps(r.number(speed, where + ".speed_kt"));
+    if (table.speed_mps < 0.0) r.fail(speed, where + ".speed_kt: must not be negative");
+    if (!heli.tables.empty() && !(table.speed_mps > heli.tables.back().speed_mps)) {
+      r.fail(speed, where + ".speed_kt: speeds must increase from one condition to the next");
+    }
+    table.A = r.matrix<model::helisim::TableA>(r.require(fc, "A", where + ".A"), where + ".A");
+    table.B = r.matrix<model::helisim::TableB>(r.require(fc, "B", where + ".B"), where + ".B");
+    const core::Control trim_controls = native_controls_deg(
+        r, r.require(fc, "trim_controls_deg", where + ".trim_controls_deg"),
+        where + ".trim_controls_deg");
+    heli.tables.push_back(table);
+    heli.conditions.push_back(model::helisim::flight_condition_from_table(table, trim_controls));
+  }
+  return heli;
+}
+
+model::Helicopter load_model_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "cannot open model file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_model(text.str(), path);
+}
+
+}  // namespace tss::io

@@ -1,0 +1,86 @@
+#pragma once
+// Small helpers that read typed fields from yaml-cpp nodes and turn every problem into an
+// io::InputError with the file, line and dotted field name.
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <initializer_list>
+#include <string>
+
+#include "tss/io/input_error.hpp"
+
+namespace tss::io::detail {
+
+inline int line_of(const YAML::Node& node) {
+  return node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
+}
+
+struct FieldReader {
+  std::string file;
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& message) const {
+    throw InputError(file, line_of(at), message);
+  }
+
+  YAML::Node require(const YAML::Node& parent, const std::string& key,
+                     const std::string& field) const {
+    if (!parent.IsMap()) fail(parent, field + ": expected a mapping");
+    YAML::Node child = parent[key];
+    if (!child) fail(parent, "missing required field '" + field + "'");
+    return child;
+  }
+
+  void reject_unknown_keys(const YAML::Node& map, std::initializer_list<const char*> allowed,
+                           const std::string& where) const {
+    for (const auto& kv : map) {
+      const std::string key = kv.first.as<std::string>();
+      bool known = false;
+      for (const char* a : allowed) known = known || key == a;
+      if (!known) fail(kv.first, "unknown key '" + key + "'" + (where.empty() ? "" : " in " + where));
+    }
+  }
+
+  double number(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) fail(node, field + ": expected a number");
+    double value = 0.0;
+    try {
+      value = node.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(node, field + ": expected a number, got '" + node.Scalar() + "'");
+    }
+    if (!std::isfinite(value)) fail(node, field + ": must be finite");
+    return value;
+  }
+
+  double positive(const YAML::Node& node, const std::string& field) const {
+    const double v = number(node, field);
+    if (!(v > 0.0)) fail(node, field + ": must be positive, got " + node.Scalar());
+    return v;
+  }
+
+  // A fixed-size matrix written as a sequence of rows.
+  template <typename Matrix>
+  Matrix matrix(const YAML::Node& node, const std::string& field) const {
+    const int rows = static_cast<int>(Matrix::RowsAtCompileTime);
+    const int cols = static_cast<int>(Matrix::ColsAtCompileTime);
+    const std::string shape = std::to_string(rows) + "x" + std::to_string(cols);
+    if (!node.IsSequence() || static_cast<int>(node.size()) != rows) {
+      fail(node, field + ": expected a " + shape + " matrix (" + std::to_string(rows) + " rows)");
+    }
+    Matrix m;
+    for (int i = 0; i < rows; ++i) {
+      const YAML::Node row = node[i];
+      if (!row.IsSequence() || static_cast<int>(row.size()) != cols) {
+        fail(row, field + ": row " + std::to_string(i + 1) + " must have " + std::to_string(cols) +
+                      " entries (" + shape + " matrix)");
+      }
+      for (int j = 0; j < cols; ++j) {
+        m(i, j) = number(row[j], field + "[" + std::to_string(i + 1) + "][" +
+                                     std::to_string(j + 1) + "]");
+      }
+    }
+    return m;
+  }
+};
+
+}  // namespace tss::io::detail

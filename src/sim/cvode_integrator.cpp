@@ -1,0 +1,88 @@
+// CVODE glue: a thin RAII wrapper over SUNDIALS 6 (every object needs a SUNContext).
+#include "tss/sim/cvode_integrator.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <cstring>
+
+namespace tss::sim {
+
+struct CvodeIntegrator::Impl {
+  Rhs rhs;
+  CvodeOptions options;
+  core::Control u = core::Control::Zero();
+  SUNContext context = nullptr;
+  N_Vector y = nullptr;
+  SUNMatrix jacobian = nullptr;
+  SUNLinearSolver solver = nullptr;
+  void* memory = nullptr;
+  double t = 0.0;
+  bool initialised = false;
+
+  static int f(sunrealtype, N_Vector y_in, N_Vector ydot, void* user) {
+    auto* self = static_cast<Impl*>(user);
+    const Eigen::Map<const core::State> x(N_VGetArrayPointer(y_in));
+    Eigen::Map<core::State>(N_VGetArrayPointer(ydot)) = self->rhs(core::State(x), self->u);
+    return 0;
+  }
+
+  ~Impl() {
+    if (memory) CVodeFree(&memory);
+    if (solver) SUNLinSolFree(solver);
+    if (jacobian) SUNMatDestroy(jacobian);
+    if (y) N_VDestroy(y);
+    if (context) SUNContext_Free(&context);
+  }
+};
+
+CvodeIntegrator::CvodeIntegrator(Rhs rhs, CvodeOptions options) : impl_(std::make_unique<Impl>()) {
+  impl_->rhs = std::move(rhs);
+  impl_->options = options;
+  SUNContext_Create(nullptr, &impl_->context);
+  impl_->y = N_VNew_Serial(core::kStateSize, impl_->context);
+  impl_->jacobian = SUNDenseMatrix(core::kStateSize, core::kStateSize, impl_->context);
+  impl_->solver = SUNLinSol_Dense(impl_->y, impl_->jacobian, impl_->context);
+  impl_->memory = CVodeCreate(CV_BDF, impl_->context);
+}
+
+CvodeIntegrator::~CvodeIntegrator() = default;
+
+void CvodeIntegrator::reset(double t0, const core::State& x0) {
+  Eigen::Map<core::State>(N_VGetArrayPointer(impl_->y)) = x0;
+  impl_->t = t0;
+  if (!impl_->initialised) {
+    CVodeInit(impl_->memory, &Impl::f, t0, impl_->y);
+    CVodeSStolerances(impl_->memory, impl_->options.relative_tolerance,
+                      impl_->options.absolute_tolerance);
+    CVodeSetLinearSolver(impl_->memory, impl_->solver, impl_->jacobian);
+    CVodeSetUserData(impl_->memory, impl_.get());
+    CVodeSetMaxNumSteps(impl_->memory, impl_->options.max_steps_per_call);
+    impl_->initialised = true;
+  } else {
+    CVodeReInit(impl_->memory, t0, impl_->y);
+  }
+}
+
+bool CvodeIntegrator::advance(double t_end, const core::Control& u, core::State& x_out) {
+  // A control change is a discontinuity of the right-hand side: restart the multistep method.
+  if (u != impl_->u) {
+    impl_->u = u;
+    CVodeReInit(impl_->memory, impl_->t, impl_->y);
+  }
+  CVodeSetStopTime(impl_->memory, t_end);
+  sunrealtype t_reached = impl_->t;
+  const int flag = CVode(impl_->memory, t_end, impl_->y, &t_reached, CV_NORMAL);
+  impl_->t = t_reached;
+  x_out = Eigen::Map<const core::State>(N_VGetArrayPointer(impl_->y));
+  if (flag < 0) {
+    message_ = std::string("CVODE failed: ") + CVodeGetReturnFlagName(flag);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace tss::sim

@@ -1,0 +1,19 @@
+#pragma once
+// Shared test helpers: the shipped helicopters, loaded once per process.
+#include <map>
+#include <string>
+
+#include "tss/io/model_file.hpp"
+
+namespace tss::test {
+
+inline const model::Helicopter& helicopter(const std::string& name) {
+  static std::map<std::string, model::Helicopter> cache;
+  auto it = cache.find(name);
+  if (it == cache.end()) it = cache.emplace(name, io::load_builtin_model(name)).first;
+  return it->second;
+}
+
+inline const char* const kHelicopters[] = {"bo105", "lynx", "puma"};
+
+}  // namespace tss::test
