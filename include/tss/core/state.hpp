@@ -1,6 +1,6 @@
 #pragma once
 // State and control vectors of the 12-state rigid-body rotorcraft model (paper eq. 5).
-#include <Eigen/Core>
+#include <Eigen/Dense>
 #include <array>
 #include <cstddef>
 #include <string_view>
