@@ -1,2 +1,46 @@
+// Unit costs: one model derivative, one 30 s RK4 forward simulation at delta_eta = 1/32 s.
+// Model and trim are built outside the timed loop.
 #include <benchmark/benchmark.h>
+
+#include "tss/io/model_file.hpp"
+#include "tss/model/trim.hpp"
+#include "tss/sim/forward_simulation.hpp"
+
+using namespace tss;
+
+namespace {
+struct Bo105At60kt {
+  model::LinearAeroModel model = model::make_model(io::load_builtin_model("bo105"), 30.87);
+  model::TrimResult trim = model::trim(model, model::TrimRequest{.speed_mps = 30.87});
+};
+const Bo105At60kt& fixture() {
+  static const Bo105At60kt f;
+  return f;
+}
+}  // namespace
+
+static void BM_ModelDerivative(benchmark::State& state) {
+  const auto& f = fixture();
+  core::State x = f.trim.state;
+  core::Control u = f.trim.control;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    benchmark::DoNotOptimize(u);
+    core::State xdot = f.model.derivative(x, u);
+    benchmark::DoNotOptimize(xdot);
+  }
+}
+BENCHMARK(BM_ModelDerivative);
+
+static void BM_ForwardSimulation30sRk4(benchmark::State& state) {
+  const auto& f = fixture();
+  const sim::ConstantControl u{f.trim.control};
+  for (auto _ : state) {
+    auto run = sim::simulate(f.model, f.trim.state, u, 0.0, 30.0);
+    benchmark::DoNotOptimize(run.state.back());
+  }
+  state.counters["rhs_evaluations"] = 4.0 * 30.0 * 32.0;
+}
+BENCHMARK(BM_ForwardSimulation30sRk4)->Unit(benchmark::kMicrosecond);
+
 BENCHMARK_MAIN();

@@ -24,7 +24,8 @@ struct Doublet {  // longitudinal-cyclic doublet of +-1 deg about trim, 1-2 s an
 double max_position_difference(const sim::Trajectory& a, const sim::Trajectory& b, int stride) {
   double worst = 0.0;
   for (std::size_t k = 0; k * stride < a.state.size(); ++k) {
-    const std::size_t ka = k * stride, kb = k * stride * (b.state.size() - 1) / (a.state.size() - 1);
+    const std::size_t ka = k * stride,
+                      kb = k * stride * (b.state.size() - 1) / (a.state.size() - 1);
     worst = std::max(worst, (core::position_I(a.state[ka]) - core::position_I(b.state[kb])).norm());
   }
   return worst;
@@ -54,7 +55,9 @@ TEST(ForwardSimulation, Rk4AndCvodeAgreeOnADoublet) {
 
   // The doublet really moves the aircraft (tens of metres off the trim path)...
   EXPECT_GT((core::position_I(rk4.state.back()) - core::position_I(trimmed.state) -
-             20.0 * core::velocity_I(trimmed.state)).norm(), 5.0);
+             20.0 * core::velocity_I(trimmed.state))
+                .norm(),
+            5.0);
   // ...and the two integrators agree, RK4 converging on CVODE at 4th order.
   const double e32 = max_position_difference(rk4, cvode, 1);
   const double e64 = max_position_difference(rk4_fine, cvode, 2);

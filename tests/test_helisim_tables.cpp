@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "model_fixtures.hpp"
+#include "tss/core/units.hpp"
 #include "tss/model/body_axis_linearization.hpp"
 #include "tss/model/linearize.hpp"
-#include "tss/core/units.hpp"
 
 using namespace tss;
 using namespace tss::model;
@@ -84,12 +84,14 @@ TEST_P(HelisimTables, EigenvaluesMatchThePublishedA) {
     for (int k = 0; k < 8; ++k) {
       int best = -1;
       for (int j = 0; j < 8; ++j) {
-        if (!used[j] && (best < 0 || std::abs(ours(j) - theirs(k)) < std::abs(ours(best) - theirs(k))))
+        if (!used[j] &&
+            (best < 0 || std::abs(ours(j) - theirs(k)) < std::abs(ours(best) - theirs(k))))
           best = j;
       }
       used[best] = true;
       EXPECT_LT(std::abs(ours(best) - theirs(k)), 1e-2 + 1e-2 * std::abs(theirs(k)))
-          << name << " " << kt << " kt: published eigenvalue " << theirs(k) << ", ours " << ours(best);
+          << name << " " << kt << " kt: published eigenvalue " << theirs(k) << ", ours "
+          << ours(best);
     }
   }
 }

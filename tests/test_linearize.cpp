@@ -18,9 +18,11 @@ TEST(Linearize, ControlJacobianMatchesTheLinearAerodynamics) {
   core::State x = model::reference_state(m.reference(), 0.4);
   const auto lin = model::linearize(m, x, m.reference().controls);
   const auto R_IB = core::dcm_IB(core::Vector3<double>(core::euler(x)));
-  const Eigen::Matrix<double, 3, 4> expected_force = R_IB * m.reference().derivatives.control.topRows<3>();
+  const Eigen::Matrix<double, 3, 4> expected_force =
+      R_IB * m.reference().derivatives.control.topRows<3>();
   EXPECT_LT((lin.B.topRows<3>() - expected_force).norm(), 1e-7);
-  EXPECT_LT((lin.B.middleRows<3>(3) - m.reference().derivatives.control.bottomRows<3>()).norm(), 1e-7);
+  EXPECT_LT((lin.B.middleRows<3>(3) - m.reference().derivatives.control.bottomRows<3>()).norm(),
+            1e-7);
   EXPECT_LT(lin.B.bottomRows<6>().norm(), 1e-12);  // attitude and position: no direct effect
 }
 
@@ -45,8 +47,7 @@ TEST(Linearize, TwelveStateSpectrumIsTheBodyAxisSpectrumPlusFourZeros) {
     const auto m = model::make_model(test::helicopter(name), 41.15);  // 80 kt
     const core::State x = model::reference_state(m.reference(), 1.0);
     const auto ev12 = model::eigenvalues(model::linearize(m, x, m.reference().controls).A);
-    const auto ev8 = model::eigenvalues(
-        model::linearize_body_axes(m, x, m.reference().controls).A);
+    const auto ev8 = model::eigenvalues(model::linearize_body_axes(m, x, m.reference().controls).A);
     std::vector<std::complex<double>> rest(ev12.data(), ev12.data() + 12);
     for (int k = 0; k < 8; ++k) {
       const auto it = std::min_element(rest.begin(), rest.end(), [&](auto a, auto b) {

@@ -62,18 +62,21 @@ TEST(ModelFile, MissingFieldIsNamed) {
 
 TEST(ModelFile, WrongMatrixSizeIsNamed) {
   // Drop the last column of the first B row.
-  const std::string msg = error_of(
-      replace_once(shipped_text(), "[3.6533, -8.4769, 3.3079, 0.0000]", "[3.6533, -8.4769, 3.3079]"));
-  EXPECT_NE(msg.find("flight_conditions[1].B: row 1 must have 4 entries"), std::string::npos) << msg;
+  const std::string msg = error_of(replace_once(shipped_text(), "[3.6533, -8.4769, 3.3079, 0.0000]",
+                                                "[3.6533, -8.4769, 3.3079]"));
+  EXPECT_NE(msg.find("flight_conditions[1].B: row 1 must have 4 entries"), std::string::npos)
+      << msg;
   const std::string rows = error_of(replace_once(
-      shipped_text(), "      - [0.0607, 0.0088, 0.0656, 0.0000, -0.0173, -2.4296, 0.0000, -0.3185]\n", ""));
+      shipped_text(),
+      "      - [0.0607, 0.0088, 0.0656, 0.0000, -0.0173, -2.4296, 0.0000, -0.3185]\n", ""));
   EXPECT_NE(rows.find("flight_conditions[1].A: expected a 8x8 matrix"), std::string::npos) << rows;
 }
 
 TEST(ModelFile, NonNumericEntryIsNamedWithItsLine) {
   const std::string text = replace_once(shipped_text(), "[-0.0211, 0.0113,", "[-0.0211, abc,");
   const std::string msg = error_of(text);
-  EXPECT_NE(msg.find("flight_conditions[1].A[1][2]: expected a number, got 'abc'"), std::string::npos)
+  EXPECT_NE(msg.find("flight_conditions[1].A[1][2]: expected a number, got 'abc'"),
+            std::string::npos)
       << msg;
   // The line is the one that holds the bad entry.
   std::istringstream lines(text);
@@ -87,13 +90,16 @@ TEST(ModelFile, NonNumericEntryIsNamedWithItsLine) {
 }
 
 TEST(ModelFile, InvertedControlLimitsAreNamed) {
-  const std::string msg = error_of(replace_once(shipped_text(), "theta_0: [0.0, 24.0]", "theta_0: [24.0, 0.0]"));
-  EXPECT_NE(msg.find("control_limits_deg.theta_0: min (24.0) must be below max (0.0)"), std::string::npos)
+  const std::string msg =
+      error_of(replace_once(shipped_text(), "theta_0: [0.0, 24.0]", "theta_0: [24.0, 0.0]"));
+  EXPECT_NE(msg.find("control_limits_deg.theta_0: min (24.0) must be below max (0.0)"),
+            std::string::npos)
       << msg;
 }
 
 TEST(ModelFile, UnknownKeyAndSyntaxErrorAreReported) {
-  const std::string unknown = error_of(replace_once(shipped_text(), "mass_kg:", "mass_lb: 1\nmass_kg:"));
+  const std::string unknown =
+      error_of(replace_once(shipped_text(), "mass_kg:", "mass_lb: 1\nmass_kg:"));
   EXPECT_NE(unknown.find("unknown key 'mass_lb'"), std::string::npos) << unknown;
   const std::string syntax = error_of("name: [unclosed\nmass_kg: 1\n");
   EXPECT_NE(syntax.find("YAML syntax error"), std::string::npos) << syntax;
@@ -104,7 +110,8 @@ TEST(ModelFile, MissingFileIsReported) {
     io::load_model_file("/nonexistent/heli.yaml");
     FAIL();
   } catch (const io::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/heli.yaml:0: cannot open"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/heli.yaml:0: cannot open"),
+              std::string::npos);
   }
 }
 

@@ -33,8 +33,7 @@ double kinetic_energy(const model::MassProperties& mp, const core::State& x) {
 }
 
 core::Vector3<double> angular_momentum_I(const model::MassProperties& mp, const core::State& x) {
-  return core::dcm_IB(core::Vector3<double>(core::euler(x))) * mp.inertia_B() *
-         core::rates_B(x);
+  return core::dcm_IB(core::Vector3<double>(core::euler(x))) * mp.inertia_B() * core::rates_B(x);
 }
 
 core::State integrate(const model::LinearAeroModel& m, double h, double duration) {

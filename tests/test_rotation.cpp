@@ -23,11 +23,10 @@ TEST(Rotation, DcmIsOrthonormalWithUnitDeterminant) {
 TEST(Rotation, DcmComposesElementaryRotations) {
   // R_IB = Rz(psi) Ry(theta) Rx(phi) for the 3-2-1 sequence.
   const double phi = 0.3, theta = -0.2, psi = 1.1;
-  const Matrix3<double> expected =
-      (Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()) *
-       Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()) *
-       Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX()))
-          .toRotationMatrix();
+  const Matrix3<double> expected = (Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()) *
+                                    Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()) *
+                                    Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX()))
+                                       .toRotationMatrix();
   EXPECT_LT((dcm_IB(phi, theta, psi) - expected).norm(), 1e-14);
 }
 

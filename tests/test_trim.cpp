@@ -85,7 +85,8 @@ TEST_P(TrimStaysPut, ThirtySecondsOfRk4DriftLessThanAMicrometre) {
   const auto trimmed = model::trim(m, level(V));
   ASSERT_EQ(trimmed.status, core::SolverStatus::kConverged) << trimmed.message;
   EXPECT_LT(m.derivative(trimmed.state, trimmed.control).head<9>().lpNorm<Eigen::Infinity>(), 1e-9);
-  const auto run = sim::simulate(m, trimmed.state, sim::ConstantControl{trimmed.control}, 0.0, 30.0);
+  const auto run =
+      sim::simulate(m, trimmed.state, sim::ConstantControl{trimmed.control}, 0.0, 30.0);
   ASSERT_TRUE(run.ok);
   double drift = 0.0;
   for (std::size_t k = 0; k < run.time_s.size(); ++k) {
@@ -96,6 +97,6 @@ TEST_P(TrimStaysPut, ThirtySecondsOfRk4DriftLessThanAMicrometre) {
   EXPECT_LT(drift, 1e-6) << name << " at " << speed_kt << " kt";
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    SeveralConditions, TrimStaysPut,
-    ::testing::Combine(::testing::ValuesIn(test::kHelicopters), ::testing::Values(0.0, 60.0, 120.0)));
+INSTANTIATE_TEST_SUITE_P(SeveralConditions, TrimStaysPut,
+                         ::testing::Combine(::testing::ValuesIn(test::kHelicopters),
+                                            ::testing::Values(0.0, 60.0, 120.0)));

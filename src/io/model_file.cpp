@@ -19,12 +19,14 @@ constexpr const char* kNativeNameOfRole[core::kControlSize] = {"theta_1c", "thet
 
 core::Control native_controls_deg(const detail::FieldReader& r, const YAML::Node& node,
                                   const std::string& field) {
-  if (!node.IsMap()) r.fail(node, field + ": expected a mapping of theta_0, theta_1s, theta_1c, theta_0tr");
+  if (!node.IsMap())
+    r.fail(node, field + ": expected a mapping of theta_0, theta_1s, theta_1c, theta_0tr");
   r.reject_unknown_keys(node, {"theta_0", "theta_1s", "theta_1c", "theta_0tr"}, field);
   core::Control u;
   for (int role = 0; role < core::kControlSize; ++role) {
     const std::string key = kNativeNameOfRole[role];
-    u(role) = core::deg_to_rad(r.number(r.require(node, key, field + "." + key), field + "." + key));
+    u(role) =
+        core::deg_to_rad(r.number(r.require(node, key, field + "." + key), field + "." + key));
   }
   return u;
 }
@@ -56,12 +58,15 @@ model::Helicopter parse_model(const std::string& yaml_text, const std::string& f
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::ParserException& e) {
-    throw InputError(file_label, e.mark.line + 1,
-                     "YAML syntax error at column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
+    throw InputError(
+        file_label, e.mark.line + 1,
+        "YAML syntax error at column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
   if (!root.IsMap()) throw InputError(file_label, 1, "expected a mapping at the top level");
-  r.reject_unknown_keys(root, {"name", "source", "gravity_mps2", "mass_kg", "inertia_kgm2",
-                               "control_limits_deg", "flight_conditions"}, "");
+  r.reject_unknown_keys(root,
+                        {"name", "source", "gravity_mps2", "mass_kg", "inertia_kgm2",
+                         "control_limits_deg", "flight_conditions"},
+                        "");
 
   model::Helicopter heli;
   heli.name = r.require(root, "name", "name").as<std::string>();
@@ -71,9 +76,12 @@ model::Helicopter parse_model(const std::string& yaml_text, const std::string& f
 
   const YAML::Node inertia = r.require(root, "inertia_kgm2", "inertia_kgm2");
   r.reject_unknown_keys(inertia, {"Ixx", "Iyy", "Izz", "Ixz"}, "inertia_kgm2");
-  heli.mass.Ixx_kgm2 = r.positive(r.require(inertia, "Ixx", "inertia_kgm2.Ixx"), "inertia_kgm2.Ixx");
-  heli.mass.Iyy_kgm2 = r.positive(r.require(inertia, "Iyy", "inertia_kgm2.Iyy"), "inertia_kgm2.Iyy");
-  heli.mass.Izz_kgm2 = r.positive(r.require(inertia, "Izz", "inertia_kgm2.Izz"), "inertia_kgm2.Izz");
+  heli.mass.Ixx_kgm2 =
+      r.positive(r.require(inertia, "Ixx", "inertia_kgm2.Ixx"), "inertia_kgm2.Ixx");
+  heli.mass.Iyy_kgm2 =
+      r.positive(r.require(inertia, "Iyy", "inertia_kgm2.Iyy"), "inertia_kgm2.Iyy");
+  heli.mass.Izz_kgm2 =
+      r.positive(r.require(inertia, "Izz", "inertia_kgm2.Izz"), "inertia_kgm2.Izz");
   heli.mass.Ixz_kgm2 = r.number(r.require(inertia, "Ixz", "inertia_kgm2.Ixz"), "inertia_kgm2.Ixz");
   if (!heli.mass.is_valid()) r.fail(inertia, "inertia_kgm2: Ixx * Izz must exceed Ixz^2");
 
@@ -97,9 +105,9 @@ model::Helicopter parse_model(const std::string& yaml_text, const std::string& f
     }
     table.A = r.matrix<model::helisim::TableA>(r.require(fc, "A", where + ".A"), where + ".A");
     table.B = r.matrix<model::helisim::TableB>(r.require(fc, "B", where + ".B"), where + ".B");
-    const core::Control trim_controls = native_controls_deg(
-        r, r.require(fc, "trim_controls_deg", where + ".trim_controls_deg"),
-        where + ".trim_controls_deg");
+    const core::Control trim_controls =
+        native_controls_deg(r, r.require(fc, "trim_controls_deg", where + ".trim_controls_deg"),
+                            where + ".trim_controls_deg");
     heli.tables.push_back(table);
     heli.conditions.push_back(model::helisim::flight_condition_from_table(table, trim_controls));
   }

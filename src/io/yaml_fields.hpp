@@ -36,7 +36,8 @@ struct FieldReader {
       const std::string key = kv.first.as<std::string>();
       bool known = false;
       for (const char* a : allowed) known = known || key == a;
-      if (!known) fail(kv.first, "unknown key '" + key + "'" + (where.empty() ? "" : " in " + where));
+      if (!known)
+        fail(kv.first, "unknown key '" + key + "'" + (where.empty() ? "" : " in " + where));
     }
   }
 
@@ -75,8 +76,8 @@ struct FieldReader {
                       " entries (" + shape + " matrix)");
       }
       for (int j = 0; j < cols; ++j) {
-        m(i, j) = number(row[j], field + "[" + std::to_string(i + 1) + "][" +
-                                     std::to_string(j + 1) + "]");
+        m(i, j) = number(row[j],
+                         field + "[" + std::to_string(i + 1) + "][" + std::to_string(j + 1) + "]");
       }
     }
     return m;

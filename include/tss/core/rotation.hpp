@@ -56,6 +56,29 @@ Vector3<Scalar> body_rates_from_euler_rates(Scalar phi, Scalar theta,
   return W * euler_dot;
 }
 
+// R_IB and the eq. 4 matrix from one evaluation of the trigonometric functions: the model's
+// derivative needs both, and the sines and cosines dominate its cost.
+template <typename Scalar>
+struct AttitudeMatrices {
+  Matrix3<Scalar> R_IB;
+  Matrix3<Scalar> euler_rate;  // euler_dot = euler_rate * omega_B
+
+  AttitudeMatrices(Scalar phi, Scalar theta, Scalar psi) {
+    using std::cos;
+    using std::sin;
+    const Scalar cf = cos(phi), sf = sin(phi);
+    const Scalar ct = cos(theta), st = sin(theta);
+    const Scalar cp = cos(psi), sp = sin(psi);
+    R_IB << ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp,  //
+        ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp,      //
+        -st, sf * ct, cf * ct;
+    const Scalar sec = Scalar(1) / ct, tt = st * sec;
+    euler_rate << Scalar(1), sf * tt, cf * tt,  //
+        Scalar(0), cf, -sf,                     //
+        Scalar(0), sf * sec, cf * sec;
+  }
+};
+
 // Skew-symmetric matrix: skew(a) * b = a x b.
 template <typename Scalar>
 Matrix3<Scalar> skew(const Vector3<Scalar>& a) {

@@ -14,11 +14,16 @@ enum class SolverStatus {
 
 inline std::string_view to_string(SolverStatus s) {
   switch (s) {
-    case SolverStatus::kConverged: return "converged";
-    case SolverStatus::kMaxIterations: return "max_iterations";
-    case SolverStatus::kSingular: return "singular";
-    case SolverStatus::kSaturated: return "saturated";
-    case SolverStatus::kNonFinite: return "non_finite";
+    case SolverStatus::kConverged:
+      return "converged";
+    case SolverStatus::kMaxIterations:
+      return "max_iterations";
+    case SolverStatus::kSingular:
+      return "singular";
+    case SolverStatus::kSaturated:
+      return "saturated";
+    case SolverStatus::kNonFinite:
+      return "non_finite";
   }
   return "unknown";
 }

@@ -10,10 +10,18 @@ namespace tss::core {
 // x = (V_N, V_E, V_D, p, q, r, phi, theta, psi, R_N, R_E, R_D): inertial (north-east-down)
 // velocity in m/s, body rates in rad/s, Euler angles in rad, inertial position in m.
 enum StateIndex : int {
-  kVN = 0, kVE, kVD,
-  kP, kQ, kR,
-  kPhi, kTheta, kPsi,
-  kRN, kRE, kRD,
+  kVN = 0,
+  kVE,
+  kVD,
+  kP,
+  kQ,
+  kR,
+  kPhi,
+  kTheta,
+  kPsi,
+  kRN,
+  kRE,
+  kRD,
   kStateSize
 };
 
@@ -35,25 +43,41 @@ using Control = ControlVector<double>;
 
 inline constexpr std::array<std::string_view, kStateSize> kStateNames = {
     "V_N", "V_E", "V_D", "p", "q", "r", "phi", "theta", "psi", "R_N", "R_E", "R_D"};
-inline constexpr std::array<std::string_view, kControlSize> kControlNames = {
-    "delta_A", "delta_B", "delta_C", "delta_P"};
+inline constexpr std::array<std::string_view, kControlSize> kControlNames = {"delta_A", "delta_B",
+                                                                             "delta_C", "delta_P"};
 
 // Named views into a state vector: segments of 3 with frames in the names.
 template <typename Derived>
-auto velocity_I(Eigen::MatrixBase<Derived>& x) { return x.template segment<3>(kVN); }
+auto velocity_I(Eigen::MatrixBase<Derived>& x) {
+  return x.template segment<3>(kVN);
+}
 template <typename Derived>
-auto velocity_I(const Eigen::MatrixBase<Derived>& x) { return x.template segment<3>(kVN); }
+auto velocity_I(const Eigen::MatrixBase<Derived>& x) {
+  return x.template segment<3>(kVN);
+}
 template <typename Derived>
-auto rates_B(Eigen::MatrixBase<Derived>& x) { return x.template segment<3>(kP); }
+auto rates_B(Eigen::MatrixBase<Derived>& x) {
+  return x.template segment<3>(kP);
+}
 template <typename Derived>
-auto rates_B(const Eigen::MatrixBase<Derived>& x) { return x.template segment<3>(kP); }
+auto rates_B(const Eigen::MatrixBase<Derived>& x) {
+  return x.template segment<3>(kP);
+}
 template <typename Derived>
-auto euler(Eigen::MatrixBase<Derived>& x) { return x.template segment<3>(kPhi); }
+auto euler(Eigen::MatrixBase<Derived>& x) {
+  return x.template segment<3>(kPhi);
+}
 template <typename Derived>
-auto euler(const Eigen::MatrixBase<Derived>& x) { return x.template segment<3>(kPhi); }
+auto euler(const Eigen::MatrixBase<Derived>& x) {
+  return x.template segment<3>(kPhi);
+}
 template <typename Derived>
-auto position_I(Eigen::MatrixBase<Derived>& x) { return x.template segment<3>(kRN); }
+auto position_I(Eigen::MatrixBase<Derived>& x) {
+  return x.template segment<3>(kRN);
+}
 template <typename Derived>
-auto position_I(const Eigen::MatrixBase<Derived>& x) { return x.template segment<3>(kRN); }
+auto position_I(const Eigen::MatrixBase<Derived>& x) {
+  return x.template segment<3>(kRN);
+}
 
 }  // namespace tss::core

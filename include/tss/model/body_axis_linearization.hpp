@@ -60,14 +60,16 @@ BodyAxisLinearization linearize_body_axes(const Model& model, const core::State&
     yp(j) += h;
     ym(j) -= h;
     lin.A.col(j) = (body_axis_derivative(model, yp, psi, trim_control) -
-                    body_axis_derivative(model, ym, psi, trim_control)) / (2.0 * h);
+                    body_axis_derivative(model, ym, psi, trim_control)) /
+                   (2.0 * h);
   }
   for (int role = 0; role < core::kControlSize; ++role) {
     core::Control up = trim_control, um = trim_control;
     up(role) += h;
     um(role) -= h;
-    lin.B.col(kNativeOfRole[role]) = (body_axis_derivative(model, y0, psi, up) -
-                                      body_axis_derivative(model, y0, psi, um)) / (2.0 * h);
+    lin.B.col(kNativeOfRole[role]) =
+        (body_axis_derivative(model, y0, psi, up) - body_axis_derivative(model, y0, psi, um)) /
+        (2.0 * h);
   }
   return lin;
 }

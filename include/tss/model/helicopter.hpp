@@ -21,8 +21,8 @@ struct Helicopter {
   double gravity_mps2 = 9.81;
   MassProperties mass;
   ControlLimits limits;
-  std::vector<helisim::Table> tables;           // sorted by speed
-  std::vector<FlightCondition> conditions;      // one per table, same order
+  std::vector<helisim::Table> tables;       // sorted by speed
+  std::vector<FlightCondition> conditions;  // one per table, same order
 };
 
 enum class ConditionSelection {

@@ -35,7 +35,8 @@ class LinearAeroModel {
     // Specific force that balances gravity at the reference attitude.
     const double cf = std::cos(reference_.phi_rad), sf = std::sin(reference_.phi_rad);
     const double ct = std::cos(reference_.theta_rad), st = std::sin(reference_.theta_rad);
-    trim_specific_force_B_ << gravity_mps2_ * st, -gravity_mps2_ * sf * ct, -gravity_mps2_ * cf * ct;
+    trim_specific_force_B_ << gravity_mps2_ * st, -gravity_mps2_ * sf * ct,
+        -gravity_mps2_ * cf * ct;
   }
 
   const std::string& name() const { return name_; }
@@ -48,14 +49,16 @@ class LinearAeroModel {
   // Body-axis aerodynamic force (N) and moment (N m).
   template <typename Scalar>
   void aerodynamics(const core::StateVector<Scalar>& x, const core::ControlVector<Scalar>& u,
-                    core::Vector3<Scalar>& force_B_N, core::Vector3<Scalar>& moment_B_Nm) const {
+                    const core::Matrix3<Scalar>& R_IB, core::Vector3<Scalar>& force_B_N,
+                    core::Vector3<Scalar>& moment_B_Nm) const {
     if (!options_.aerodynamics) {
       force_B_N.setZero();
       moment_B_Nm.setZero();
       return;
     }
     Eigen::Matrix<Scalar, kAeroStateColumns, 1> dx;
-    dx.template head<3>() = velocity_B(x) - reference_.velocity_B_mps.template cast<Scalar>();
+    dx.template head<3>() =
+        R_IB.transpose() * core::velocity_I(x) - reference_.velocity_B_mps.template cast<Scalar>();
     dx.template tail<3>() = core::rates_B(x);
     const core::ControlVector<Scalar> du = u - reference_.controls.template cast<Scalar>();
     const Eigen::Matrix<Scalar, kAeroRows, 1> y =
@@ -70,9 +73,10 @@ class LinearAeroModel {
   template <typename Scalar>
   core::StateVector<Scalar> derivative(const core::StateVector<Scalar>& x,
                                        const core::ControlVector<Scalar>& u) const {
+    const core::AttitudeMatrices<Scalar> attitude = attitude_of(x);
     core::Vector3<Scalar> force_B_N, moment_B_Nm;
-    aerodynamics(x, u, force_B_N, moment_B_Nm);
-    return rigid_body_derivative(x, force_B_N, moment_B_Nm, mass_, gravity_mps2());
+    aerodynamics(x, u, attitude.R_IB, force_B_N, moment_B_Nm);
+    return rigid_body_derivative(x, attitude, force_B_N, moment_B_Nm, mass_, gravity_mps2());
   }
 
  private:

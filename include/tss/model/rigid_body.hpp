@@ -19,29 +19,32 @@ core::Vector3<Scalar> angular_acceleration_B(const core::Vector3<Scalar>& omega_
   const Scalar Ar = -Jxz * q * r + (Jx - Jy) * p * q + moment_B_Nm(2);
   core::Vector3<Scalar> omega_dot;
   omega_dot << (Ap * Jz + Ar * Jxz) / det,
-      (Jxz * (r * r - p * p) + (Jz - Jx) * p * r + moment_B_Nm(1)) / Jy,
-      (Ar * Jx + Ap * Jxz) / det;
+      (Jxz * (r * r - p * p) + (Jz - Jx) * p * r + moment_B_Nm(1)) / Jy, (Ar * Jx + Ap * Jxz) / det;
   return omega_dot;
 }
 
-// Full state derivative (eqs. 1-4) given the aerodynamic force and moment in body axes.
+// Full state derivative (eqs. 1-4) given the aerodynamic force and moment in body axes and
+// the attitude matrices of x.
 template <typename Scalar>
 core::StateVector<Scalar> rigid_body_derivative(const core::StateVector<Scalar>& x,
+                                                const core::AttitudeMatrices<Scalar>& attitude,
                                                 const core::Vector3<Scalar>& force_B_N,
                                                 const core::Vector3<Scalar>& moment_B_Nm,
                                                 const MassProperties& mp, double gravity_mps2) {
   using namespace tss::core;
-  const Scalar phi = x(kPhi), theta = x(kTheta), psi = x(kPsi);
-  const Matrix3<Scalar> R_IB = dcm_IB(phi, theta, psi);
   const Vector3<Scalar> omega_B = rates_B(x);
-
   StateVector<Scalar> xdot;
-  velocity_I(xdot) = R_IB * force_B_N / Scalar(mp.mass_kg);  // eq. 1
+  velocity_I(xdot) = attitude.R_IB * force_B_N / Scalar(mp.mass_kg);  // eq. 1
   xdot(kVD) += Scalar(gravity_mps2);
   rates_B(xdot) = angular_acceleration_B(omega_B, moment_B_Nm, mp);  // eq. 3
-  euler(xdot) = euler_rate_matrix(phi, theta) * omega_B;              // eq. 4
-  position_I(xdot) = velocity_I(x);                                   // eq. 2
+  euler(xdot) = attitude.euler_rate * omega_B;                       // eq. 4
+  position_I(xdot) = velocity_I(x);                                  // eq. 2
   return xdot;
+}
+
+template <typename Scalar>
+core::AttitudeMatrices<Scalar> attitude_of(const core::StateVector<Scalar>& x) {
+  return core::AttitudeMatrices<Scalar>(x(core::kPhi), x(core::kTheta), x(core::kPsi));
 }
 
 // Body-axis velocity v_B = R_IB^T V_I.

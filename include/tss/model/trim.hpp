@@ -138,7 +138,7 @@ TrimResult trim(const Model& model, const TrimRequest& req, const FlightConditio
 namespace tss::model {
 // Trim starting from the model's own reference condition.
 template <typename Model>
-  requires requires(const Model& m) { m.reference(); }
+requires requires(const Model& m) { m.reference(); }
 TrimResult trim(const Model& model, const TrimRequest& req, const TrimOptions& options = {}) {
   return trim(model, req, model.reference(), options);
 }
