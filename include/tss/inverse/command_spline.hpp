@@ -1,0 +1,63 @@
+#pragma once
+// C1 piecewise-cubic (Hermite) commands joining the slow-interval solutions, so that
+// delta_C(t) and the attitude commands phi, theta, psi are continuous with their slopes.
+#include <algorithm>
+#include <vector>
+
+#include "tss/core/state.hpp"
+
+namespace tss::inverse {
+
+using SlowControl = Eigen::Matrix<double, 4, 1>;  // (delta_C, phi, theta, psi)
+
+class CommandSpline {
+ public:
+  CommandSpline() = default;
+  CommandSpline(double t0, double step_s, const SlowControl& initial) : t0_(t0), dt_(step_s) {
+    values_.push_back(initial);
+    slopes_.push_back(SlowControl::Zero());
+  }
+  // Appends the node at t0 + size() * step.
+  void push_node(const SlowControl& value, const SlowControl& slope) {
+    values_.push_back(value);
+    slopes_.push_back(slope);
+  }
+  std::size_t nodes() const { return values_.size(); }
+  double end_time() const { return t0_ + dt_ * static_cast<double>(values_.size() - 1); }
+  const SlowControl& node_value(std::size_t i) const { return values_[i]; }
+  const SlowControl& node_slope(std::size_t i) const { return slopes_[i]; }
+
+  // Value and time derivative at t (held constant outside the nodes).
+  void eval(double t, SlowControl& value, SlowControl& rate) const {
+    if (values_.size() < 2 || t <= t0_) {
+      value = values_.front();
+      rate.setZero();
+      return;
+    }
+    if (t >= end_time()) {
+      value = values_.back();
+      rate.setZero();
+      return;
+    }
+    const auto k = std::min(static_cast<std::size_t>((t - t0_) / dt_), values_.size() - 2);
+    const double s = (t - t0_ - dt_ * static_cast<double>(k)) / dt_;
+    const double h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s;
+    const double h01 = -2 * s * s * s + 3 * s * s, h11 = s * s * s - s * s;
+    value = h00 * values_[k] + h10 * dt_ * slopes_[k] + h01 * values_[k + 1] + h11 * dt_ * slopes_[k + 1];
+    const double d00 = (6 * s * s - 6 * s) / dt_, d10 = 3 * s * s - 4 * s + 1;
+    const double d01 = (-6 * s * s + 6 * s) / dt_, d11 = 3 * s * s - 2 * s;
+    rate = d00 * values_[k] + d10 * slopes_[k] + d01 * values_[k + 1] + d11 * slopes_[k + 1];
+  }
+  SlowControl value(double t) const {
+    SlowControl v, r;
+    eval(t, v, r);
+    return v;
+  }
+
+ private:
+  double t0_ = 0.0, dt_ = 1.0;
+  std::vector<SlowControl> values_;
+  std::vector<SlowControl> slopes_;
+};
+
+}  // namespace tss::inverse

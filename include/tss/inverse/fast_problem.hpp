@@ -1,0 +1,107 @@
+#pragma once
+// The fast (inner) problem of one sub-interval [t0, t0 + delta_t] (paper Sec. III): the fast
+// controls u_F = (delta_A, delta_B, delta_P), constant over delta_t, such that the attitude
+// at the end meets the filtered command. Newton's method with a forward-difference Jacobian
+// from short RK4 integrations of the model (step delta_eta), warm-started from the previous
+// sub-interval; the Jacobian is computed once per sub-interval and reused (chord method).
+// Fixed-size types only: no heap allocation.
+#include "tss/core/solver_status.hpp"
+#include "tss/inverse/command_spline.hpp"
+#include "tss/inverse/options.hpp"
+#include "tss/model/model_concept.hpp"
+#include "tss/sim/counted_dynamics.hpp"
+#include "tss/sim/rk4.hpp"
+
+namespace tss::inverse {
+
+struct FastResult {
+  core::SolverStatus status = core::SolverStatus::kMaxIterations;
+  core::Vector3<double> fast_controls = core::Vector3<double>::Zero();
+  core::State end_state = core::State::Zero();
+  int iterations = 0;
+  double residual_rad = 0.0;
+  int violated_control = -1;  // role index when saturated
+};
+
+template <model::RotorcraftModel Model>
+class FastProblem {
+ public:
+  FastProblem(sim::CountedDynamics<Model>& dynamics, const TssOptions& options)
+      : f_(dynamics), options_(options) {}
+
+  // Full-model state at t0 + delta_t from x0 with fast controls u_F and the collective of
+  // the command spline (held over each RK4 step at its mid-step value).
+  core::State integrate(const core::State& x0, double t0, const CommandSpline& commands,
+                        const core::Vector3<double>& fast) {
+    const int n = options_.rk4_steps_per_fast_interval();
+    const double h = options_.integration_step_s;
+    core::State x = x0;
+    for (int k = 0; k < n; ++k) {
+      const double collective = commands.value(t0 + (k + 0.5) * h)(0);
+      core::Control u;
+      u << fast(0), fast(1), collective, fast(2);
+      x = sim::rk4_step(f_, x, u, h);
+    }
+    return x;
+  }
+
+  FastResult solve(const core::State& x0, double t0, const CommandSpline& commands,
+                   const core::Vector3<double>& target_attitude,
+                   const core::Vector3<double>& target_rate,
+                   const core::Vector3<double>& fast_guess) {
+    FastResult result;
+    core::Vector3<double> u = fast_guess;
+    core::State x_end = integrate(x0, t0, commands, u);
+    core::Vector3<double> r = residual(x_end, target_attitude, target_rate);
+    Eigen::PartialPivLU<core::Matrix3<double>> lu;
+    for (result.iterations = 0; result.iterations < options_.max_newton_iterations; ++result.iterations) {
+      if (!r.allFinite()) {
+        result.status = core::SolverStatus::kNonFinite;
+        break;
+      }
+      if (r.lpNorm<Eigen::Infinity>() < options_.attitude_tolerance_rad) {
+        result.status = core::SolverStatus::kConverged;
+        break;
+      }
+      if (result.iterations == 0) {
+        core::Matrix3<double> J;
+        constexpr double h = 1e-6;
+        for (int j = 0; j < 3; ++j) {
+          core::Vector3<double> up = u;
+          up(j) += h;
+          J.col(j) = (residual(integrate(x0, t0, commands, up), target_attitude, target_rate) - r) / h;
+        }
+        lu.compute(J);
+      }
+      u -= lu.solve(r);
+      x_end = integrate(x0, t0, commands, u);
+      r = residual(x_end, target_attitude, target_rate);
+    }
+    result.fast_controls = u;
+    result.end_state = x_end;
+    result.residual_rad = r.lpNorm<Eigen::Infinity>();
+    core::Control full;
+    full << u(0), u(1), commands.value(t0)(0), u(2);
+    result.violated_control = f_.model().limits().first_violation(full, 1e-9);
+    if (result.violated_control == core::kDeltaC) result.violated_control = -1;  // slow side's job
+    if (result.status == core::SolverStatus::kConverged && result.violated_control >= 0) {
+      result.status = core::SolverStatus::kSaturated;
+    }
+    return result;
+  }
+
+ private:
+  core::Vector3<double> residual(const core::State& x, const core::Vector3<double>& attitude,
+                                 const core::Vector3<double>& rate) const {
+    const core::Vector3<double> euler = core::euler(x);
+    if (options_.fast_rate_time_s == 0.0) return euler - attitude;
+    const core::Vector3<double> euler_rate =
+        core::euler_rate_matrix(x(core::kPhi), x(core::kTheta)) * core::rates_B(x);
+    return euler - attitude + options_.fast_rate_time_s * (euler_rate - rate);
+  }
+
+  sim::CountedDynamics<Model>& f_;
+  const TssOptions& options_;
+};
+
+}  // namespace tss::inverse

@@ -1,0 +1,68 @@
+#pragma once
+// What an inverse simulation returns: status, the control histories, the verifying forward
+// simulation, and the cost split by phase.
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "tss/core/solver_status.hpp"
+#include "tss/inverse/command_spline.hpp"
+#include "tss/sim/forward_simulation.hpp"
+
+namespace tss::inverse {
+
+struct SlowRecord {
+  double t_start_s = 0.0;
+  SlowControl z = SlowControl::Zero();           // (delta_C, phi, theta, psi)
+  core::Vector3<double> fast_controls_bar;       // quasi-steady (delta_A, delta_B, delta_P)
+  double position_residual_m = 0.0;
+  int evaluations = 0;
+};
+
+struct PhaseCost {
+  double cpu_seconds = 0.0;
+  std::uint64_t rhs_evaluations = 0;
+};
+
+struct InverseStats {
+  PhaseCost slow, fast, verification;
+  long slow_evaluations = 0;   // residual evaluations inside NLopt and the polish
+  long newton_iterations = 0;  // fast problem
+  std::uint64_t rhs_total() const {
+    return slow.rhs_evaluations + fast.rhs_evaluations + verification.rhs_evaluations;
+  }
+  double cpu_total() const {
+    return slow.cpu_seconds + fast.cpu_seconds + verification.cpu_seconds;
+  }
+};
+
+struct InverseResult {
+  core::SolverStatus status = core::SolverStatus::kConverged;
+  std::string message;
+  double failure_time_s = std::numeric_limits<double>::quiet_NaN();
+  int failed_control = -1;  // role index of a saturated control, or -1
+  double end_time_s = 0.0;  // how far the controls were computed
+
+  std::vector<SlowRecord> slow;
+  CommandSpline commands;                      // C1 delta_C and attitude commands
+  sim::PiecewiseConstantControl fast_controls; // (delta_A, delta_B, ., delta_P) per delta_t
+  sim::Trajectory flown;                       // verifying forward simulation
+  InverseStats stats;
+
+  bool ok() const { return status == core::SolverStatus::kConverged; }
+};
+
+// The computed open-loop control history u(t): fast controls per delta_t, collective from
+// the C1 spline.
+struct ComputedControls {
+  const CommandSpline* commands;
+  const sim::PiecewiseConstantControl* fast;
+  core::Control operator()(double t) const {
+    core::Control u = (*fast)(t);
+    u(core::kDeltaC) = commands->value(t)(0);
+    return u;
+  }
+};
+
+}  // namespace tss::inverse

@@ -1,0 +1,257 @@
+#pragma once
+// The two-timescale inverse simulation (paper Sec. III) in two schemes:
+//  - drift-corrected (default): slow problem, fast problem and verification interleaved per
+//    slow interval; each interval starts from the simulated state and asks the slow problem
+//    to remove the accumulated position and velocity error along a critically damped
+//    second-order decay (bandwidth drift_bandwidth_rad_s);
+//  - the paper's scheme: the whole slow solution on the ideal trajectory, then the fast
+//    problem, then the open-loop verifying simulation.
+// Both return open-loop control histories.
+#include <cmath>
+#include <ctime>
+
+#include "tss/inverse/attitude_filter.hpp"
+#include "tss/inverse/fast_problem.hpp"
+#include "tss/inverse/result.hpp"
+#include "tss/inverse/slow_problem.hpp"
+#include "tss/trajectory/desired_trajectory.hpp"
+
+namespace tss::inverse {
+
+namespace detail {
+
+inline double cpu_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+// Error at tau of e_ddot + 2 w e_dot + w^2 e = 0 from (e0, e_dot0): (e0 + (e_dot0 + w e0) tau) e^-w tau.
+inline core::Vector3<double> critically_damped(const core::Vector3<double>& e0,
+                                               const core::Vector3<double>& e_dot0, double w,
+                                               double tau) {
+  return (e0 + (e_dot0 + w * e0) * tau) * std::exp(-w * tau);
+}
+
+inline std::string saturation_message(double t, int role, double value, double lo, double hi) {
+  return "control " + std::string(core::kControlNames[role]) + " saturates at t = " +
+         std::to_string(t) + " s: needs " + std::to_string(value) + ", limits [" +
+         std::to_string(lo) + ", " + std::to_string(hi) + "]";
+}
+
+}  // namespace detail
+
+template <model::RotorcraftModel Model>
+class TssSolver {
+ public:
+  TssSolver(const Model& model, const trajectory::DesiredTrajectory& desired,
+            const Constraint& constraint, const TssOptions& options)
+      : model_(model), desired_(desired), constraint_(constraint), options_(options) {}
+
+  // x0, u0: the trimmed initial state and controls.
+  InverseResult solve(const core::State& x0, const core::Control& u0) {
+    InverseResult result;
+    const int intervals =
+        static_cast<int>(std::floor(desired_.duration_s() / options_.slow_step_s + 1e-9));
+    const SlowControl z0(u0(core::kDeltaC), x0(core::kPhi), x0(core::kTheta), x0(core::kPsi));
+    result.commands = CommandSpline(0.0, options_.slow_step_s, z0);
+    result.slow.reserve(intervals);
+    if (options_.drift_correction) {
+      solve_interleaved(x0, u0, z0, intervals, result);
+    } else {
+      solve_paper_scheme(x0, u0, z0, intervals, result);
+    }
+    verify(x0, result);
+    return result;
+  }
+
+ private:
+  using Dynamics = sim::CountedDynamics<Model>;
+
+  // Drift-corrected scheme. The slow problem runs one interval ahead: while interval i is
+  // flown from the simulated state x(t_i), interval i+1 is solved from the slow states
+  // predicted at t_{i+1} from x(t_i) under z_i. That makes the C1 cubic through the interval
+  // solutions available causally with the paper's centred nodes, (z_i + z_{i+1})/2 at
+  // t_{i+1}, instead of lagging the commands by half an interval.
+  void solve_interleaved(const core::State& x0, const core::Control& u0, const SlowControl& z0,
+                         int intervals, InverseResult& result) {
+    Dynamics slow_f(model_), fast_f(model_);
+    SlowProblem<Model> slow(slow_f, options_, constraint_, u0);
+    FastProblem<Model> fast(fast_f, options_);
+    AttitudeFilter filter(options_.attitude_filter_frequency_rad_s, options_.attitude_filter_damping);
+    filter.reset(core::euler(x0));
+    core::State x = x0;
+    core::Vector3<double> u_fast(u0(core::kDeltaA), u0(core::kDeltaB), u0(core::kDeltaP));
+    const double dt = options_.slow_step_s;
+
+    auto solve_interval = [&](int i, const SlowStart& start, const SlowControl& guess, SlowControl& z) {
+      const double t0 = i * dt;
+      const auto des0 = desired_.at(t0), des1 = desired_.at(t0 + dt);
+      const core::Vector3<double> target =
+          des1.position + detail::critically_damped(start.position_I - des0.position,
+                                                    start.velocity_I - des0.velocity,
+                                                    options_.drift_bandwidth_rad_s, dt);
+      const double c0 = detail::cpu_now();
+      const SlowSolution sol = slow.solve(start, target, guess);
+      result.stats.slow.cpu_seconds += detail::cpu_now() - c0;
+      result.stats.slow_evaluations += sol.iterations;
+      result.slow.push_back({t0, sol.z, sol.fast_controls_bar, sol.position_residual_m, sol.iterations});
+      z = sol.z;
+      return record_slow_failure(sol, t0, result);
+    };
+
+    SlowControl z_now;
+    if (intervals == 0 || !solve_interval(0, {core::position_I(x), core::velocity_I(x)}, z0, z_now)) {
+      result.stats.slow.rhs_evaluations = slow_f.evaluations();
+      return;
+    }
+    for (int i = 0; i < intervals; ++i) {
+      const double t0 = i * dt;
+      SlowControl z_next = z_now;
+      if (i + 1 < intervals) {
+        double c0 = detail::cpu_now();
+        const SlowStart predicted = slow.predict_end({core::position_I(x), core::velocity_I(x)}, z_now);
+        result.stats.slow.cpu_seconds += detail::cpu_now() - c0;
+        if (!solve_interval(i + 1, predicted, z_now, z_next)) break;
+        result.commands.push_node(0.5 * (z_now + z_next), (z_next - z_now) / dt);
+      } else {
+        result.commands.push_node(z_now, SlowControl::Zero());
+      }
+      const double c0 = detail::cpu_now();
+      const bool fast_ok = fly_fast_intervals(fast, filter, t0, x, u_fast, result);
+      result.stats.fast.cpu_seconds += detail::cpu_now() - c0;
+      result.end_time_s = fast_ok ? t0 + dt : result.failure_time_s;
+      if (!fast_ok) break;
+      z_now = z_next;
+    }
+    result.stats.slow.rhs_evaluations = slow_f.evaluations();
+    result.stats.fast.rhs_evaluations = fast_f.evaluations();
+  }
+
+  void solve_paper_scheme(const core::State& x0, const core::Control& u0, const SlowControl& z0,
+                          int intervals, InverseResult& result) {
+    Dynamics slow_f(model_), fast_f(model_);
+    SlowProblem<Model> slow(slow_f, options_, constraint_, u0);
+    const double dt = options_.slow_step_s;
+    // 1. The whole slow solution on the ideal trajectory.
+    double c0 = detail::cpu_now();
+    SlowControl z_prev = z0;
+    std::vector<SlowControl> solutions;
+    solutions.reserve(intervals);
+    int solved = 0;
+    for (int i = 0; i < intervals; ++i) {
+      const double t0 = i * dt;
+      const auto des0 = desired_.at(t0);
+      const SlowSolution sol = slow.solve({des0.position, des0.velocity}, desired_.at(t0 + dt).position, z_prev);
+      result.stats.slow_evaluations += sol.iterations;
+      result.slow.push_back({t0, sol.z, sol.fast_controls_bar, sol.position_residual_m, sol.iterations});
+      if (!record_slow_failure(sol, t0, result)) break;
+      solutions.push_back(sol.z);
+      z_prev = sol.z;
+      ++solved;
+    }
+    // C1 cubic through the interval solutions: node values are the means of neighbouring
+    // intervals, slopes their differences.
+    for (int i = 1; i <= solved; ++i) {
+      const SlowControl& a = solutions[i - 1];
+      const SlowControl& b = i < solved ? solutions[i] : a;
+      result.commands.push_node(0.5 * (a + b), i < solved ? SlowControl((b - a) / dt) : SlowControl::Zero());
+    }
+    result.stats.slow.cpu_seconds = detail::cpu_now() - c0;
+    result.end_time_s = solved * dt;
+
+    // 2. The fast problem along the slow solution: slow states from the ideal trajectory.
+    c0 = detail::cpu_now();
+    FastProblem<Model> fast(fast_f, options_);
+    AttitudeFilter filter(options_.attitude_filter_frequency_rad_s, options_.attitude_filter_damping);
+    filter.reset(core::euler(x0));
+    core::State x = x0;
+    core::Vector3<double> u_fast(u0(core::kDeltaA), u0(core::kDeltaB), u0(core::kDeltaP));
+    for (int i = 0; i < solved; ++i) {
+      if (!fly_fast_intervals(fast, filter, i * dt, x, u_fast, result, /*slow_from_ideal=*/true)) {
+        result.end_time_s = result.failure_time_s;
+        break;
+      }
+    }
+    result.stats.fast.cpu_seconds = detail::cpu_now() - c0;
+    result.stats.slow.rhs_evaluations = slow_f.evaluations();
+    result.stats.fast.rhs_evaluations = fast_f.evaluations();
+  }
+
+  // Fast problem over the N sub-intervals of the slow interval starting at t0. x and u_fast
+  // carry over. Returns false (with the failure recorded) on saturation or divergence.
+  bool fly_fast_intervals(FastProblem<Model>& fast, AttitudeFilter& filter, double t0,
+                          core::State& x, core::Vector3<double>& u_fast, InverseResult& result,
+                          bool slow_from_ideal = false) {
+    const double h = options_.fast_step_s();
+    for (int k = 0; k < options_.fast_intervals; ++k) {
+      const double tk = t0 + k * h;
+      if (slow_from_ideal) {
+        const auto des = desired_.at(tk);
+        core::velocity_I(x) = des.velocity;
+        core::position_I(x) = des.position;
+      }
+      filter.advance(tk, tk + h, result.commands);
+      const FastResult fr = fast.solve(x, tk, result.commands, filter.attitude(), filter.rate(), u_fast);
+      result.stats.newton_iterations += fr.iterations;
+      if (fr.status != core::SolverStatus::kConverged) {
+        result.status = fr.status;
+        result.failure_time_s = tk;
+        if (fr.violated_control >= 0) {
+          const int role = fr.violated_control;
+          const int idx = role == core::kDeltaA ? 0 : role == core::kDeltaB ? 1 : 2;
+          result.failed_control = role;
+          result.message = detail::saturation_message(tk, role, fr.fast_controls(idx),
+                                                      model_.limits().min(role), model_.limits().max(role));
+        } else {
+          result.message = "fast problem did not converge at t = " + std::to_string(tk) +
+                           " s (attitude residual " + std::to_string(fr.residual_rad) + " rad)";
+        }
+        return false;
+      }
+      u_fast = fr.fast_controls;
+      core::Control u;
+      u << u_fast(0), u_fast(1), 0.0, u_fast(2);
+      result.fast_controls.push_back(tk, u);
+      x = fr.end_state;
+    }
+    return true;
+  }
+
+  bool record_slow_failure(const SlowSolution& sol, double t0, InverseResult& result) {
+    if (sol.status == core::SolverStatus::kConverged) return true;
+    result.status = sol.status;
+    result.failure_time_s = t0;
+    result.end_time_s = t0;
+    if (sol.status == core::SolverStatus::kSaturated) {
+      const int role = sol.violated_control;
+      const double value = role == core::kDeltaC ? sol.z(0)
+                           : role == core::kDeltaA ? sol.fast_controls_bar(0)
+                           : role == core::kDeltaB ? sol.fast_controls_bar(1)
+                                                   : sol.fast_controls_bar(2);
+      result.failed_control = role;
+      result.message = detail::saturation_message(t0, role, value, model_.limits().min(role),
+                                                  model_.limits().max(role)) +
+                       " (slow problem: the trajectory is not flyable within the control limits)";
+    } else {
+      result.message = "slow problem did not converge at t = " + std::to_string(t0) +
+                       " s: position residual " + std::to_string(sol.position_residual_m) + " m" +
+                       (sol.message.empty() ? "" : " (" + sol.message + ")");
+    }
+    return false;
+  }
+
+  void verify(const core::State& x0, InverseResult& result) {
+    const double c0 = detail::cpu_now();
+    sim::SimulationOptions sim_options;
+    sim_options.step_s = options_.integration_step_s;
+    sim_options.integrator = options_.verification_integrator;
+    result.flown = sim::simulate(model_, x0, ComputedControls{&result.commands, &result.fast_controls},
+                                 0.0, result.end_time_s, sim_options);
+    result.stats.verification.cpu_seconds = detail::cpu_now() - c0;
+    result.stats.verification.rhs_evaluations = result.flown.rhs_evaluations;
+  }
+
+  const Model& model_;
+  const trajectory::DesiredTrajectory& desired_;
+  Constraint constraint_;
+  TssOptions options_;
+};
+
+}  // namespace tss::inverse
