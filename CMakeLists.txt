@@ -23,14 +23,17 @@ add_library(tss_inverse
   src/io/input_error.cpp
   src/io/model_file.cpp
   src/io/builtin_models.cpp
-  src/sim/cvode_integrator.cpp)
+  src/io/maneuver_file.cpp
+  src/io/run_output.cpp
+  src/sim/cvode_integrator.cpp
+  src/trajectory/expression_function.cpp)
 add_library(tss_inverse::tss_inverse ALIAS tss_inverse)
 target_include_directories(tss_inverse PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(tss_inverse
-  PUBLIC Eigen3::Eigen
-  PRIVATE yaml-cpp SUNDIALS::cvode SUNDIALS::nvecserial)
+  PUBLIC Eigen3::Eigen NLopt::nlopt
+  PRIVATE yaml-cpp SUNDIALS::cvode SUNDIALS::nvecserial muparser::muparser nlohmann_json::nlohmann_json)
 target_compile_definitions(tss_inverse PRIVATE
   TSS_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   TSS_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/tss_inverse")

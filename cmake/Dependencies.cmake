@@ -1,6 +1,9 @@
 # All dependencies are Debian packages (see scripts/setup); nothing is downloaded.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(muparser REQUIRED)
+find_package(nlohmann_json REQUIRED)
 find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial)
 if(TSS_BUILD_APPS)
   find_package(CLI11 REQUIRED)

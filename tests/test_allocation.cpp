@@ -16,6 +16,10 @@ namespace {
 std::atomic<long> g_allocations{0};
 }
 
+// Replacing the global operator new with malloc/free is valid C++; GCC's heuristic warning
+// about it (seen with the sanitizers on) is a false positive here.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 void* operator new(std::size_t n) {
   ++g_allocations;
   if (void* p = std::malloc(n ? n : 1)) return p;

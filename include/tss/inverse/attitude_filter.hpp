@@ -2,14 +2,17 @@
 // Second-order filter of the attitude commands (paper Sec. III, fast timescale):
 //   y_ddot = omega_n^2 (c(t) - y) - 2 zeta omega_n y_dot,
 // so that the attitude the fast problem tracks has a smooth angular acceleration at the
-// interval bounds. Its lag is 2 zeta / omega_n.
+// interval bounds. Its lag for a ramp is 2 zeta / omega_n; with `lead` the filter is fed the
+// command that far ahead, c(t + 2 zeta / omega_n), which removes that lag (past the last
+// computed node the command is extrapolated along its slope).
 #include "tss/inverse/command_spline.hpp"
 
 namespace tss::inverse {
 
 class AttitudeFilter {
  public:
-  AttitudeFilter(double omega_n_rad_s, double zeta) : wn_(omega_n_rad_s), zeta_(zeta) {}
+  AttitudeFilter(double omega_n_rad_s, double zeta, bool lead)
+      : wn_(omega_n_rad_s), zeta_(zeta), lead_s_(lead ? 2.0 * zeta / omega_n_rad_s : 0.0) {}
 
   void reset(const core::Vector3<double>& attitude_rad) {
     y_ = attitude_rad;
@@ -23,7 +26,7 @@ class AttitudeFilter {
     const int n = std::max(1, static_cast<int>(std::ceil((t1 - t0) * 4.0 * wn_)));
     const double h = (t1 - t0) / n;
     auto accel = [&](double t, const core::Vector3<double>& y, const core::Vector3<double>& yd) {
-      const core::Vector3<double> c = commands.value(t).tail<3>();
+      const core::Vector3<double> c = commands.value(t + lead_s_).tail<3>();
       return core::Vector3<double>(wn_ * wn_ * (c - y) - 2.0 * zeta_ * wn_ * yd);
     };
     for (int k = 0; k < n; ++k) {
@@ -41,7 +44,7 @@ class AttitudeFilter {
   }
 
  private:
-  double wn_, zeta_;
+  double wn_, zeta_, lead_s_;
   core::Vector3<double> y_ = core::Vector3<double>::Zero();
   core::Vector3<double> y_dot_ = core::Vector3<double>::Zero();
 };

@@ -27,7 +27,8 @@ class CommandSpline {
   const SlowControl& node_value(std::size_t i) const { return values_[i]; }
   const SlowControl& node_slope(std::size_t i) const { return slopes_[i]; }
 
-  // Value and time derivative at t (held constant outside the nodes).
+  // Value and time derivative at t; held before the first node, extrapolated linearly with
+  // the last node's slope after the last node.
   void eval(double t, SlowControl& value, SlowControl& rate) const {
     if (values_.size() < 2 || t <= t0_) {
       value = values_.front();
@@ -35,8 +36,8 @@ class CommandSpline {
       return;
     }
     if (t >= end_time()) {
-      value = values_.back();
-      rate.setZero();
+      value = values_.back() + (t - end_time()) * slopes_.back();
+      rate = slopes_.back();
       return;
     }
     const auto k = std::min(static_cast<std::size_t>((t - t0_) / dt_), values_.size() - 2);

@@ -26,6 +26,9 @@ struct TssOptions {
   bool neglect_fast_control_forces = false;  // u_F_bar' = 0 in the slow forces (paper Fig. 10)
   double attitude_filter_frequency_rad_s = 20.0;  // omega_n of the command filter
   double attitude_filter_damping = 1.0;           // zeta of the command filter
+  // Feed the filter 2 zeta / omega_n ahead to cancel its lag. Off by default: it halves the
+  // Bo-105 errors but makes the Puma's slow loop ring (README, drift-corrected scheme).
+  bool attitude_filter_lead = false;
   // Fast-problem output: attitude error + rate_time_s * Euler-rate error at the end of each
   // delta_t. 0 is the paper's pure end-attitude condition (see README: it rings at delta_t).
   double fast_rate_time_s = 0.1;

@@ -74,7 +74,8 @@ class TssSolver {
     Dynamics slow_f(model_), fast_f(model_);
     SlowProblem<Model> slow(slow_f, options_, constraint_, u0);
     FastProblem<Model> fast(fast_f, options_);
-    AttitudeFilter filter(options_.attitude_filter_frequency_rad_s, options_.attitude_filter_damping);
+    AttitudeFilter filter(options_.attitude_filter_frequency_rad_s, options_.attitude_filter_damping,
+                          options_.attitude_filter_lead);
     filter.reset(core::euler(x0));
     core::State x = x0;
     core::Vector3<double> u_fast(u0(core::kDeltaA), u0(core::kDeltaB), u0(core::kDeltaP));
@@ -159,7 +160,8 @@ class TssSolver {
     // 2. The fast problem along the slow solution: slow states from the ideal trajectory.
     c0 = detail::cpu_now();
     FastProblem<Model> fast(fast_f, options_);
-    AttitudeFilter filter(options_.attitude_filter_frequency_rad_s, options_.attitude_filter_damping);
+    AttitudeFilter filter(options_.attitude_filter_frequency_rad_s, options_.attitude_filter_damping,
+                          options_.attitude_filter_lead);
     filter.reset(core::euler(x0));
     core::State x = x0;
     core::Vector3<double> u_fast(u0(core::kDeltaA), u0(core::kDeltaB), u0(core::kDeltaP));

@@ -1,0 +1,20 @@
+# 180-deg level left turn accelerating from 30 to 40 m/s in T = 40 s after 2.5 s of steady flight
+# (our smooth definition, see include/tss/trajectory/maneuvers.hpp), zero sideslip.
+name: turn-left-40s
+model:
+  builtin: bo105
+  trim_speed: 30.87
+trajectory:
+  kind: turn
+  direction: left
+  turn_duration: 40
+  initial_speed: 30
+  final_speed: 40
+constraint:
+  sideslip_deg: 0
+solver:
+  method: tss
+  slow_step: 0.25
+  fast_intervals: 4
+  integration_step: 0.03125
+  drift_correction: true

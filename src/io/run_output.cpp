@@ -1,0 +1,119 @@
+#include "tss/io/run_output.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "tss/core/units.hpp"
+#include "tss/model/rigid_body.hpp"
+
+namespace tss::io {
+
+namespace {
+
+std::ofstream open_for_writing(const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  return out;
+}
+
+const char* scheme(const Maneuver& m) { return m.tss.drift_correction ? "drift-corrected" : "paper"; }
+
+std::string status_name(const inverse::InverseResult& r) {
+  return r.ok() ? "ok" : std::string(core::to_string(r.status));
+}
+
+}  // namespace
+
+void write_csv(const std::string& path, const RunDescription& run) {
+  using namespace tss::core;
+  std::ofstream out = open_for_writing(path);
+  const auto& r = *run.result;
+  const auto& lim = run.model->limits();
+  out << "t,R_N,R_E,R_D,R_N_des,R_E_des,R_D_des,V,beta_deg,phi_deg,theta_deg,psi_deg,"
+         "p_deg_s,q_deg_s,r_deg_s,delta_A,delta_B,delta_C,delta_P,"
+         "delta_A_frac,delta_B_frac,delta_C_frac,delta_P_frac,"
+         "phi_cmd_deg,theta_cmd_deg,psi_cmd_deg,delta_A_bar,delta_B_bar,delta_P_bar,position_error_m\n";
+  char line[1024];
+  for (std::size_t k = 0; k < r.flown.time_s.size(); ++k) {
+    const double t = r.flown.time_s[k];
+    const State& x = r.flown.state[k];
+    // The control applied at this sample (the last sample repeats the one before it).
+    const Control& u = r.flown.control[k + 1 < r.flown.control.size() ? k : (k > 0 ? k - 1 : 0)];
+    const auto des = run.maneuver->trajectory->at(t);
+    const Vector3<double> v_B = model::velocity_B(x);
+    const double V = velocity_I(x).norm();
+    const double beta = V > 1e-6 ? std::asin(std::clamp(v_B(1) / V, -1.0, 1.0)) : 0.0;
+    const inverse::SlowControl cmd = r.commands.value(t);
+    const auto slow_index = std::min(static_cast<std::size_t>(t / run.maneuver->tss.slow_step_s),
+                                     r.slow.empty() ? 0 : r.slow.size() - 1);
+    const Vector3<double> bar =
+        r.slow.empty() ? Vector3<double>::Constant(NAN) : r.slow[slow_index].fast_controls_bar;
+    std::snprintf(line, sizeof line,
+                  "%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,"
+                  "%.8f,%.8f,%.8f,%.8f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.8f,%.8f,%.8f,%.6f\n",
+                  t, x(kRN), x(kRE), x(kRD), des.position(0), des.position(1), des.position(2), V,
+                  rad_to_deg(beta), rad_to_deg(x(kPhi)), rad_to_deg(x(kTheta)), rad_to_deg(x(kPsi)),
+                  rad_to_deg(x(kP)), rad_to_deg(x(kQ)), rad_to_deg(x(kR)), u(kDeltaA), u(kDeltaB),
+                  u(kDeltaC), u(kDeltaP), lim.fraction(kDeltaA, u(kDeltaA)), lim.fraction(kDeltaB, u(kDeltaB)),
+                  lim.fraction(kDeltaC, u(kDeltaC)), lim.fraction(kDeltaP, u(kDeltaP)), rad_to_deg(cmd(1)),
+                  rad_to_deg(cmd(2)), rad_to_deg(cmd(3)), bar(0), bar(1), bar(2),
+                  (position_I(x) - des.position).norm());
+    out << line;
+  }
+  if (!out) throw std::runtime_error("error while writing '" + path + "'");
+}
+
+void write_report(const std::string& path, const RunDescription& run) {
+  const auto& r = *run.result;
+  const auto& m = *run.metrics;
+  const auto& s = r.stats;
+  nlohmann::json j;
+  j["status"] = status_name(r);
+  j["message"] = r.message;
+  j["method"] = to_string(run.maneuver->method);
+  j["scheme"] = scheme(*run.maneuver);
+  j["maneuver"] = run.maneuver->name;
+  j["model"] = run.model->name();
+  j["cpu_seconds"] = run.cpu_seconds_total;
+  j["cpu_seconds_slow"] = s.slow.cpu_seconds;
+  j["cpu_seconds_fast"] = s.fast.cpu_seconds;
+  j["cpu_seconds_verification"] = s.verification.cpu_seconds;
+  j["rhs_evaluations"] = s.rhs_total();
+  j["rhs_evaluations_slow"] = s.slow.rhs_evaluations;
+  j["rhs_evaluations_fast"] = s.fast.rhs_evaluations;
+  j["rhs_evaluations_verification"] = s.verification.rhs_evaluations;
+  j["slow_residual_evaluations"] = s.slow_evaluations;
+  j["newton_iterations"] = s.newton_iterations;
+  j["max_position_error_m"] = m.max_position_error_m;
+  j["final_position_error_m"] = m.final_position_error_m;
+  j["peak_rates_deg_s"] = {m.peak_rates_deg_s(0), m.peak_rates_deg_s(1), m.peak_rates_deg_s(2)};
+  j["final_rates_deg_s"] = {m.final_rates_deg_s(0), m.final_rates_deg_s(1), m.final_rates_deg_s(2)};
+  j["control_sign_changes_per_s"] = m.sign_changes_per_s;
+  j["saturated"] = r.failed_control >= 0 || !m.within_limits;
+  j["saturated_control"] = r.failed_control >= 0 ? nlohmann::json(std::string(core::kControlNames[r.failed_control]))
+                                                  : nlohmann::json(nullptr);
+  j["failure_time_s"] = std::isnan(r.failure_time_s) ? nlohmann::json(nullptr) : nlohmann::json(r.failure_time_s);
+  j["end_time_s"] = r.end_time_s;
+  j["duration_s"] = run.maneuver->trajectory->duration_s();
+  std::ofstream out = open_for_writing(path);
+  out << j.dump(2) << "\n";
+  if (!out) throw std::runtime_error("error while writing '" + path + "'");
+}
+
+std::string summary_line(const RunDescription& run) {
+  const auto& r = *run.result;
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "%s (%s) %s on %s: %s; CPU %.4f s, %llu derivative evaluations; position error max %.3f m, "
+                "final %.3f m; saturated: %s",
+                to_string(run.maneuver->method), scheme(*run.maneuver), run.maneuver->name.c_str(),
+                run.model->name().c_str(), status_name(r).c_str(), run.cpu_seconds_total,
+                static_cast<unsigned long long>(r.stats.rhs_total()), run.metrics->max_position_error_m,
+                run.metrics->final_position_error_m, r.failed_control >= 0 ? "yes" : "no");
+  return line;
+}
+
+}  // namespace tss::io
