@@ -3,6 +3,7 @@
 #include <map>
 #include <string>
 
+#include "tss/core/units.hpp"
 #include "tss/io/model_file.hpp"
 
 namespace tss::test {

@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "tss/io/input_error.hpp"
@@ -37,9 +36,13 @@ std::string error_of(const std::string& text) {
   return "";
 }
 
+// The N of a message "bad.yaml:N: ...", or -1.
 int line_of(const std::string& message) {
-  std::smatch m;
-  return std::regex_search(message, m, std::regex("^bad\\.yaml:(\\d+): ")) ? std::stoi(m[1]) : -1;
+  const std::string prefix = "bad.yaml:";
+  if (message.rfind(prefix, 0) != 0) return -1;
+  const auto colon = message.find(':', prefix.size());
+  if (colon == std::string::npos) return -1;
+  return std::stoi(message.substr(prefix.size(), colon - prefix.size()));
 }
 
 }  // namespace

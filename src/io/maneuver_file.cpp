@@ -317,19 +317,19 @@ Maneuver parse_maneuver(const std::string& yaml_text, const std::string& file_la
   if (!tr.IsMap()) c.r.fail(tr, "trajectory: expected a mapping");
   const std::string kind = required_string(c, tr, "kind", "trajectory.kind");
   double duration = 0.0;
-  if (kind == "expression") {
-    duration = c.r.positive(c.r.require(tr, "duration", "trajectory.duration"), "trajectory.duration");
-    m.trajectory = expression_trajectory(c, tr, duration);
-  } else if (kind == "table") {
-    if (tr["duration"]) duration = c.r.positive(tr["duration"], "trajectory.duration");
-    m.trajectory = table_trajectory(c, tr, duration);
-  } else if (kind == "hurdle_hop" || kind == "slalom" || kind == "side_step" || kind == "turn") {
-    m.trajectory = builtin_trajectory(c, tr, kind, duration);
-  } else {
-    c.r.fail(tr["kind"], "trajectory.kind: unknown kind '" + kind +
-                             "' (known: hurdle_hop, slalom, side_step, turn, expression, table)");
-  }
-  try {  // the speed must contain the east and down rates everywhere
+  try {  // integrating R_N fails where the speed cannot contain the east and down rates
+    if (kind == "expression") {
+      duration = c.r.positive(c.r.require(tr, "duration", "trajectory.duration"), "trajectory.duration");
+      m.trajectory = expression_trajectory(c, tr, duration);
+    } else if (kind == "table") {
+      if (tr["duration"]) duration = c.r.positive(tr["duration"], "trajectory.duration");
+      m.trajectory = table_trajectory(c, tr, duration);
+    } else if (kind == "hurdle_hop" || kind == "slalom" || kind == "side_step" || kind == "turn") {
+      m.trajectory = builtin_trajectory(c, tr, kind, duration);
+    } else {
+      c.r.fail(tr["kind"], "trajectory.kind: unknown kind '" + kind +
+                               "' (known: hurdle_hop, slalom, side_step, turn, expression, table)");
+    }
     for (double t = 0.0; t <= duration + 1e-9; t += 0.05) m.trajectory->at(t);
   } catch (const std::domain_error& e) {
     c.r.fail(tr, std::string("trajectory: ") + e.what());

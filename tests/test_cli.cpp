@@ -1,0 +1,163 @@
+// End to end through the command: every shipped maneuver in both schemes, exit codes, CSV
+// and report contents.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Csv {
+  std::map<std::string, std::vector<double>> columns;
+  const std::vector<double>& operator[](const std::string& name) const { return columns.at(name); }
+  std::size_t rows() const { return columns.begin()->second.size(); }
+};
+
+Csv read_csv(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  Csv csv;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (const auto& name : names) {
+      std::getline(row, cell, ',');
+      csv.columns[name].push_back(std::stod(cell));
+    }
+  }
+  return csv;
+}
+
+struct CommandRun {
+  int exit_code;
+  std::string output;
+  fs::path dir;
+};
+
+// Runs tss_inverse with `args` in a fresh directory; stdout and stderr go to out.txt.
+CommandRun run(const std::string& args, const std::string& tag) {
+  const fs::path dir = fs::temp_directory_path() / ("tss_cli_" + tag);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string cmd = "cd '" + dir.string() + "' && '" TSS_INVERSE_EXE "' " + args + " > out.txt 2>&1";
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(dir / "out.txt");
+  std::stringstream s;
+  s << in.rdbuf();
+  return {WEXITSTATUS(status), s.str(), dir};
+}
+
+std::string maneuver(const std::string& name) { return std::string(TSS_DATA) + "/maneuvers/" + name + ".yaml"; }
+
+const char* kPaperManeuvers[] = {"hurdle_hop",    "slalom_sideslip", "slalom_heading", "side_step",
+                                 "turn_left_40s", "turn_right_40s",  "turn_left_20s",  "turn_right_20s"};
+
+double max_abs(const std::vector<double>& v, std::size_t from = 0) {
+  double m = 0.0;
+  for (std::size_t k = from; k < v.size(); ++k) m = std::max(m, std::abs(v[k]));
+  return m;
+}
+
+}  // namespace
+
+class PaperManeuver : public ::testing::TestWithParam<const char*> {};
+
+// Default (drift-corrected) scheme: within 1 m throughout, inside the limits, steady at the end.
+TEST_P(PaperManeuver, DriftCorrectedTracksWithinOneMetreAndEndsSteady) {
+  const std::string name = GetParam();
+  const CommandRun r = run("'" + maneuver(name) + "' --report report.json", name);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("tss (drift-corrected)"), std::string::npos) << r.output;
+  const Csv csv = read_csv(r.dir / (name + ".csv"));
+  ASSERT_GT(csv.rows(), 300u);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < csv.rows(); ++k) {
+    const double dn = csv["R_N"][k] - csv["R_N_des"][k], de = csv["R_E"][k] - csv["R_E_des"][k],
+                 dd = csv["R_D"][k] - csv["R_D_des"][k];
+    worst = std::max(worst, std::sqrt(dn * dn + de * de + dd * dd));
+  }
+  EXPECT_LT(worst, 1.0) << name;
+  for (const char* c : {"delta_A_frac", "delta_B_frac", "delta_P_frac"}) EXPECT_LE(max_abs(csv[c]), 1.0) << c;
+  for (double f : csv["delta_C_frac"]) {
+    EXPECT_GE(f, 0.0);
+    EXPECT_LE(f, 1.0);
+  }
+  const double t_end = csv["t"].back();
+  std::size_t from = 0;
+  while (csv["t"][from] < t_end - 2.0) ++from;
+  for (const char* rate : {"p_deg_s", "q_deg_s", "r_deg_s"}) EXPECT_LT(max_abs(csv[rate], from), 1.0) << rate;
+
+  std::ifstream report_file(r.dir / "report.json");
+  const auto report = nlohmann::json::parse(report_file);
+  EXPECT_EQ(report["status"], "ok");
+  EXPECT_EQ(report["method"], "tss");
+  EXPECT_FALSE(report["saturated"].get<bool>());
+  EXPECT_TRUE(report["failure_time_s"].is_null());
+  EXPECT_NEAR(report["max_position_error_m"].get<double>(), worst, 1e-5);
+  EXPECT_GT(report["rhs_evaluations"].get<double>(), 0.0);
+  EXPECT_GT(report["cpu_seconds"].get<double>(), 0.0);
+  for (double s : report["control_sign_changes_per_s"]) EXPECT_LT(s, 1.0) << "control oscillation";
+}
+
+// The paper's open-loop scheme runs every maneuver to completion and reports its figures.
+TEST_P(PaperManeuver, PaperSchemeRunsToCompletion) {
+  const std::string name = GetParam();
+  const CommandRun r = run("'" + maneuver(name) + "' --no-drift-correction --report report.json -o paper.csv", name + "_paper");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream report_file(r.dir / "report.json");
+  const auto report = nlohmann::json::parse(report_file);
+  EXPECT_EQ(report["scheme"], "paper");
+  EXPECT_TRUE(report["max_position_error_m"].is_number());
+  EXPECT_TRUE(report["final_rates_deg_s"].is_array());
+  if (name == "hurdle_hop") {
+    EXPECT_LT(report["max_position_error_m"].get<double>(), 5.0);
+    EXPECT_LT(report["final_position_error_m"].get<double>(), 5.0);
+    for (double rate : report["final_rates_deg_s"]) EXPECT_LT(rate, 1.0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, PaperManeuver, ::testing::ValuesIn(kPaperManeuvers));
+
+TEST(Cli, InvalidInputExitsTwoWithFileAndLine) {
+  const CommandRun missing = run("/nonexistent/m.yaml", "missing");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.output.find("error: /nonexistent/m.yaml:0: cannot open"), std::string::npos) << missing.output;
+  const fs::path bad = fs::temp_directory_path() / "tss_cli_bad.yaml";
+  std::ofstream(bad) << "trajectory:\n  kind: hurdle_hop\n  hieght: 40\n";
+  const CommandRun unknown = run(bad.string(), "unknown");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.output.find(bad.string() + ":3: unknown key 'hieght'"), std::string::npos) << unknown.output;
+}
+
+TEST(Cli, UsageErrorExitsOne) {
+  EXPECT_EQ(run("", "usage").exit_code, 1);
+  EXPECT_EQ(run("'" + maneuver("hurdle_hop") + "' --method nonsense", "usage2").exit_code, 1);
+}
+
+TEST(Cli, InfeasibleManeuverExitsThreeAndKeepsPartialResults) {
+  const fs::path file = fs::temp_directory_path() / "tss_cli_infeasible.yaml";
+  std::ofstream(file) << "model: {builtin: bo105}\ntrajectory: {kind: hurdle_hop, height: 50, hop_duration: 10, duration: 20}\n";
+  const CommandRun r = run("'" + file.string() + "' --report report.json", "infeasible");
+  ASSERT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("saturates at t ="), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("delta_C"), std::string::npos) << r.output;
+  std::ifstream report_file(r.dir / "report.json");
+  const auto report = nlohmann::json::parse(report_file);
+  EXPECT_EQ(report["status"], "saturated");
+  EXPECT_TRUE(report["saturated"].get<bool>());
+  const double t_fail = report["failure_time_s"].get<double>();
+  EXPECT_GT(t_fail, 1.0);
+  const Csv csv = read_csv(r.dir / "tss_cli_infeasible.csv");
+  EXPECT_NEAR(csv["t"].back(), t_fail, 1e-6);  // everything up to the failure, nothing after
+}

@@ -1,0 +1,147 @@
+// The two-timescale solver end to end on the library API: tracking, steadiness, smoothness,
+// C1 commands, the slow condition, open-loop replay, the paper's scheme, and the effect of
+// neglecting the fast-control forces.
+#include <gtest/gtest.h>
+
+#include "tss/core/units.hpp"
+#include "tss_fixtures.hpp"
+
+using namespace tss;
+using test::fly;
+
+namespace {
+inverse::TssOptions defaults() { return {}; }
+}  // namespace
+
+// Robust across vehicles: a hurdle-hop and a side-step on each helicopter within 1 m.
+class AcrossVehicles : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(AcrossVehicles, HurdleHopAndSideStepWithinOneMetre) {
+  const auto hop = fly(GetParam(), trajectory::make_trajectory(trajectory::HurdleHop{}), test::sideslip(), defaults());
+  ASSERT_TRUE(hop.result.ok()) << hop.result.message;
+  EXPECT_LT(hop.metrics.max_position_error_m, 1.0);
+  EXPECT_LT(hop.metrics.final_rates_deg_s.maxCoeff(), 1.0);
+  const auto step = fly(GetParam(), trajectory::make_trajectory(trajectory::SideStep{}), test::heading(), defaults());
+  ASSERT_TRUE(step.result.ok()) << step.result.message;
+  EXPECT_LT(step.metrics.max_position_error_m, 1.0);
+  EXPECT_LT(step.metrics.final_rates_deg_s.maxCoeff(), 1.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Helicopters, AcrossVehicles, ::testing::ValuesIn(test::kHelicopters));
+
+TEST(TssSolver, SlowConditionIsMetAtEveryInterval) {
+  const auto f = fly("bo105", trajectory::make_trajectory(trajectory::Slalom{}), test::sideslip(), defaults());
+  ASSERT_TRUE(f.result.ok()) << f.result.message;
+  ASSERT_EQ(f.result.slow.size(), 160u);
+  for (const auto& s : f.result.slow) EXPECT_LE(s.position_residual_m, 1e-6) << "t = " << s.t_start_s;
+}
+
+TEST(TssSolver, ControlsAreSmoothAndTheMeasureDetectsOscillation) {
+  const auto f = fly("bo105", trajectory::make_trajectory(trajectory::HurdleHop{}), test::sideslip(), defaults());
+  ASSERT_TRUE(f.result.ok());
+  for (int i = 0; i < core::kControlSize; ++i) {
+    EXPECT_LT(f.metrics.sign_changes_per_s[i], 1.0) << core::kControlNames[i];
+  }
+  // The measure is not vacuous: superimpose a +-0.1 deg step-to-step alternation on delta_B.
+  inverse::InverseResult shaken = f.result;
+  sim::PiecewiseConstantControl alternating;
+  const double dt = defaults().fast_step_s();
+  for (int k = 0; k * dt < 30.0; ++k) {
+    core::Control u = f.result.fast_controls(k * dt + 0.5 * dt);
+    u(core::kDeltaB) += (k % 2 ? 1 : -1) * core::deg_to_rad(0.1);
+    alternating.push_back(k * dt, u);
+  }
+  shaken.fast_controls = alternating;
+  const auto m = inverse::compute_metrics(shaken, *f.desired, f.model->limits(), dt);
+  EXPECT_GT(m.sign_changes_per_s[core::kDeltaB], 10.0);
+}
+
+TEST(TssSolver, AttitudeCommandsAreC1InBothSchemes) {
+  for (bool drift : {true, false}) {
+    inverse::TssOptions o;
+    o.drift_correction = drift;
+    const auto f = fly("bo105", trajectory::make_trajectory(trajectory::Slalom{}), test::sideslip(), o);
+    ASSERT_TRUE(f.result.ok());
+    const auto& c = f.result.commands;
+    for (double t = o.slow_step_s; t < 39.0; t += o.slow_step_s) {  // at every node
+      inverse::SlowControl v_lo, v_hi, r_lo, r_hi;
+      c.eval(t - 1e-9, v_lo, r_lo);
+      c.eval(t + 1e-9, v_hi, r_hi);
+      EXPECT_LT((v_hi - v_lo).norm(), 1e-7) << t;
+      EXPECT_LT((r_hi - r_lo).norm(), 1e-6) << t;
+    }
+  }
+}
+
+TEST(TssSolver, ControlsReplayedFromTheInitialStateReproduceTheFlight) {
+  const auto f = fly("lynx", trajectory::make_trajectory(trajectory::HurdleHop{}), test::sideslip(), defaults());
+  ASSERT_TRUE(f.result.ok());
+  const auto replay = sim::simulate(*f.model, f.trim.state,
+                                    inverse::ComputedControls{&f.result.commands, &f.result.fast_controls},
+                                    0.0, 30.0);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < replay.state.size(); ++k) {
+    worst = std::max(worst, (replay.state[k] - f.result.flown.state[k]).lpNorm<Eigen::Infinity>());
+  }
+  EXPECT_LT(worst, 1e-9);
+}
+
+TEST(TssSolver, ControlsStayWithinTheirLimits) {
+  const auto f = fly("puma", trajectory::make_trajectory(trajectory::HurdleHop{}), test::sideslip(), defaults());
+  ASSERT_TRUE(f.result.ok());
+  EXPECT_TRUE(f.metrics.within_limits);
+}
+
+TEST(TssSolver, PaperSchemeHurdleHopWithinFiveMetresAndSteady) {
+  const auto f = fly("bo105", trajectory::make_trajectory(trajectory::HurdleHop{}), test::sideslip(), test::paper_scheme());
+  ASSERT_TRUE(f.result.ok()) << f.result.message;
+  EXPECT_LT(f.metrics.max_position_error_m, 5.0);
+  EXPECT_LT(f.metrics.final_position_error_m, 5.0);
+  EXPECT_LT(f.metrics.final_rates_deg_s.maxCoeff(), 1.0);
+  // Open loop is worse than drift-corrected, which is why the latter is the default.
+  const auto d = fly("bo105", trajectory::make_trajectory(trajectory::HurdleHop{}), test::sideslip(), defaults());
+  EXPECT_LT(d.metrics.max_position_error_m, f.metrics.max_position_error_m);
+}
+
+TEST(TssSolver, NeglectingFastControlForcesWorsensPaperSchemeTurns) {
+  trajectory::Turn turn;
+  turn.turn_duration_s = 20.0;
+  for (auto dir : {trajectory::Turn::Direction::kLeft, trajectory::Turn::Direction::kRight}) {
+    turn.direction = dir;
+    const auto with_forces = fly("bo105", trajectory::make_trajectory(turn), test::sideslip(), test::paper_scheme());
+    inverse::TssOptions neglect = test::paper_scheme();
+    neglect.neglect_fast_control_forces = true;
+    const auto without = fly("bo105", trajectory::make_trajectory(turn), test::sideslip(), neglect);
+    ASSERT_TRUE(with_forces.result.ok() && without.result.ok());
+    EXPECT_GT(without.metrics.max_position_error_m, 1.5 * with_forces.metrics.max_position_error_m)
+        << with_forces.metrics.max_position_error_m << " vs " << without.metrics.max_position_error_m;
+  }
+}
+
+TEST(TssSolver, HelixAndRk4PredictorsAgree) {
+  inverse::TssOptions rk4 = defaults();
+  rk4.predictor = inverse::SlowPredictor::kRk4;
+  const auto a = fly("bo105", trajectory::make_trajectory(trajectory::HurdleHop{}), test::sideslip(), defaults());
+  const auto b = fly("bo105", trajectory::make_trajectory(trajectory::HurdleHop{}), test::sideslip(), rk4);
+  ASSERT_TRUE(a.result.ok() && b.result.ok());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.result.slow.size(); ++i) {
+    worst = std::max(worst, std::abs(a.result.slow[i].z(0) - b.result.slow[i].z(0)));
+  }
+  EXPECT_LT(worst, 2e-3);  // rad of collective over the whole maneuver
+  EXPECT_LT(b.metrics.max_position_error_m, 1.0);
+}
+
+TEST(TssSolver, InfeasibleManeuverReportsSaturationWithTimeAndControl) {
+  trajectory::HurdleHop hop;  // 50 m in 10 s: more collective than the range has
+  hop.height_m = 50.0;
+  hop.hop_duration_s = 10.0;
+  hop.duration_s = 20.0;
+  const auto f = fly("bo105", trajectory::make_trajectory(hop), test::sideslip(), defaults());
+  EXPECT_EQ(f.result.status, core::SolverStatus::kSaturated) << f.result.message;
+  EXPECT_GE(f.result.failed_control, 0);
+  EXPECT_GT(f.result.failure_time_s, 1.0);
+  EXPECT_NE(f.result.message.find("saturates at t ="), std::string::npos) << f.result.message;
+  // Partial results are kept up to the failure.
+  EXPECT_NEAR(f.result.flown.time_s.back(), f.result.end_time_s, 1e-9);
+}
