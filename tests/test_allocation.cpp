@@ -8,6 +8,8 @@
 #include <new>
 
 #include "model_fixtures.hpp"
+#include "tss/inverse/attitude_filter.hpp"
+#include "tss/inverse/fast_problem.hpp"
 #include "tss/model/helicopter.hpp"
 #include "tss/sim/counted_dynamics.hpp"
 #include "tss/sim/rk4.hpp"
@@ -46,6 +48,41 @@ TEST(Allocation, DerivativeAndRk4StepAllocateNothing) {
   Eigen::internal::set_is_malloc_allowed(true);
   EXPECT_EQ(g_allocations.load() - before, 0);
   EXPECT_TRUE(x.allFinite() && xdot.allFinite());
+}
+
+TEST(Allocation, FastProblemIntervalsAllocateNothing) {
+  const auto m = model::make_model(test::helicopter("bo105"), 30.87);
+  sim::CountedDynamics f(m);
+  const inverse::TssOptions options;
+  inverse::FastProblem fast(f, options);
+  const core::State x0 = model::reference_state(m.reference());
+  const core::Control u0 = m.reference().controls;
+  inverse::SlowControl z0(u0(core::kDeltaC), x0(core::kPhi), x0(core::kTheta), x0(core::kPsi));
+  inverse::CommandSpline commands(0.0, options.slow_step_s, z0);
+  inverse::SlowControl pitched = z0;
+  pitched(2) += 0.02;  // a pitch-up command to track
+  commands.push_node(pitched, inverse::SlowControl::Zero());
+  commands.push_node(pitched, inverse::SlowControl::Zero());
+  inverse::AttitudeFilter filter(20.0, 1.0, false);
+  filter.reset(core::euler(x0));
+  core::Vector3<double> u_fast(u0(core::kDeltaA), u0(core::kDeltaB), u0(core::kDeltaP));
+  core::State x = x0;
+
+  const long before = g_allocations.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  int converged = 0;
+  for (int k = 0; k < 8; ++k) {  // two slow intervals of fast sub-intervals
+    const double t = k * options.fast_step_s();
+    filter.advance(t, t + options.fast_step_s(), commands);
+    const auto r = fast.solve(x, t, commands, filter.attitude(), filter.rate(), u_fast);
+    converged += r.status == core::SolverStatus::kConverged;
+    u_fast = r.fast_controls;
+    x = r.end_state;
+  }
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(converged, 8);
+  EXPECT_GT(x(core::kTheta), x0(core::kTheta) + 0.005);  // it did pitch up
 }
 
 TEST(Allocation, TheCounterSeesAnAllocation) {

@@ -50,7 +50,8 @@ CommandRun run(const std::string& args, const std::string& tag) {
   const fs::path dir = fs::temp_directory_path() / ("tss_cli_" + tag);
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string cmd = "cd '" + dir.string() + "' && '" TSS_INVERSE_EXE "' " + args + " > out.txt 2>&1";
+  const std::string cmd =
+      "cd '" + dir.string() + "' && '" TSS_INVERSE_EXE "' " + args + " > out.txt 2>&1";
   const int status = std::system(cmd.c_str());
   std::ifstream in(dir / "out.txt");
   std::stringstream s;
@@ -58,10 +59,13 @@ CommandRun run(const std::string& args, const std::string& tag) {
   return {WEXITSTATUS(status), s.str(), dir};
 }
 
-std::string maneuver(const std::string& name) { return std::string(TSS_DATA) + "/maneuvers/" + name + ".yaml"; }
+std::string maneuver(const std::string& name) {
+  return std::string(TSS_DATA) + "/maneuvers/" + name + ".yaml";
+}
 
-const char* kPaperManeuvers[] = {"hurdle_hop",    "slalom_sideslip", "slalom_heading", "side_step",
-                                 "turn_left_40s", "turn_right_40s",  "turn_left_20s",  "turn_right_20s"};
+const char* kPaperManeuvers[] = {"hurdle_hop",    "slalom_sideslip", "slalom_heading",
+                                 "side_step",     "turn_left_40s",   "turn_right_40s",
+                                 "turn_left_20s", "turn_right_20s"};
 
 double max_abs(const std::vector<double>& v, std::size_t from = 0) {
   double m = 0.0;
@@ -88,7 +92,8 @@ TEST_P(PaperManeuver, DriftCorrectedTracksWithinOneMetreAndEndsSteady) {
     worst = std::max(worst, std::sqrt(dn * dn + de * de + dd * dd));
   }
   EXPECT_LT(worst, 1.0) << name;
-  for (const char* c : {"delta_A_frac", "delta_B_frac", "delta_P_frac"}) EXPECT_LE(max_abs(csv[c]), 1.0) << c;
+  for (const char* c : {"delta_A_frac", "delta_B_frac", "delta_P_frac"})
+    EXPECT_LE(max_abs(csv[c]), 1.0) << c;
   for (double f : csv["delta_C_frac"]) {
     EXPECT_GE(f, 0.0);
     EXPECT_LE(f, 1.0);
@@ -96,7 +101,8 @@ TEST_P(PaperManeuver, DriftCorrectedTracksWithinOneMetreAndEndsSteady) {
   const double t_end = csv["t"].back();
   std::size_t from = 0;
   while (csv["t"][from] < t_end - 2.0) ++from;
-  for (const char* rate : {"p_deg_s", "q_deg_s", "r_deg_s"}) EXPECT_LT(max_abs(csv[rate], from), 1.0) << rate;
+  for (const char* rate : {"p_deg_s", "q_deg_s", "r_deg_s"})
+    EXPECT_LT(max_abs(csv[rate], from), 1.0) << rate;
 
   std::ifstream report_file(r.dir / "report.json");
   const auto report = nlohmann::json::parse(report_file);
@@ -113,7 +119,9 @@ TEST_P(PaperManeuver, DriftCorrectedTracksWithinOneMetreAndEndsSteady) {
 // The paper's open-loop scheme runs every maneuver to completion and reports its figures.
 TEST_P(PaperManeuver, PaperSchemeRunsToCompletion) {
   const std::string name = GetParam();
-  const CommandRun r = run("'" + maneuver(name) + "' --no-drift-correction --report report.json -o paper.csv", name + "_paper");
+  const CommandRun r =
+      run("'" + maneuver(name) + "' --no-drift-correction --report report.json -o paper.csv",
+          name + "_paper");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream report_file(r.dir / "report.json");
   const auto report = nlohmann::json::parse(report_file);
@@ -132,12 +140,14 @@ INSTANTIATE_TEST_SUITE_P(Shipped, PaperManeuver, ::testing::ValuesIn(kPaperManeu
 TEST(Cli, InvalidInputExitsTwoWithFileAndLine) {
   const CommandRun missing = run("/nonexistent/m.yaml", "missing");
   EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_NE(missing.output.find("error: /nonexistent/m.yaml:0: cannot open"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("error: /nonexistent/m.yaml:0: cannot open"), std::string::npos)
+      << missing.output;
   const fs::path bad = fs::temp_directory_path() / "tss_cli_bad.yaml";
   std::ofstream(bad) << "trajectory:\n  kind: hurdle_hop\n  hieght: 40\n";
   const CommandRun unknown = run(bad.string(), "unknown");
   EXPECT_EQ(unknown.exit_code, 2);
-  EXPECT_NE(unknown.output.find(bad.string() + ":3: unknown key 'hieght'"), std::string::npos) << unknown.output;
+  EXPECT_NE(unknown.output.find(bad.string() + ":3: unknown key 'hieght'"), std::string::npos)
+      << unknown.output;
 }
 
 TEST(Cli, UsageErrorExitsOne) {
@@ -147,7 +157,8 @@ TEST(Cli, UsageErrorExitsOne) {
 
 TEST(Cli, InfeasibleManeuverExitsThreeAndKeepsPartialResults) {
   const fs::path file = fs::temp_directory_path() / "tss_cli_infeasible.yaml";
-  std::ofstream(file) << "model: {builtin: bo105}\ntrajectory: {kind: hurdle_hop, height: 50, hop_duration: 10, duration: 20}\n";
+  std::ofstream(file) << "model: {builtin: bo105}\ntrajectory: {kind: hurdle_hop, height: 50, "
+                         "hop_duration: 10, duration: 20}\n";
   const CommandRun r = run("'" + file.string() + "' --report report.json", "infeasible");
   ASSERT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("saturates at t ="), std::string::npos) << r.output;

@@ -45,7 +45,8 @@ std::string with(const std::string& from, const std::string& to) {
 }  // namespace
 
 TEST(ManeuverFile, ShippedManeuversLoadWithThePapersSteps) {
-  for (const auto& entry : std::filesystem::directory_iterator(io::data_directory() + "/maneuvers")) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(io::data_directory() + "/maneuvers")) {
     if (entry.path().extension() != ".yaml") continue;
     const io::Maneuver m = io::load_maneuver_file(entry.path().string());
     EXPECT_EQ(m.tss.slow_step_s, 0.25) << entry.path();
@@ -74,19 +75,23 @@ TEST(ManeuverFile, MissingRequiredKey) {
 }
 
 TEST(ManeuverFile, WrongTypesAndBadValues) {
-  EXPECT_NE(error_of(with("slow_step: 0.25", "slow_step: fast")).find("solver.slow_step: expected a number, got 'fast'"),
+  EXPECT_NE(error_of(with("slow_step: 0.25", "slow_step: fast"))
+                .find("solver.slow_step: expected a number, got 'fast'"),
             std::string::npos);
-  EXPECT_NE(error_of(with("slow_step: 0.25", "slow_step: -1")).find("solver.slow_step: must be positive"),
+  EXPECT_NE(
+      error_of(with("slow_step: 0.25", "slow_step: -1")).find("solver.slow_step: must be positive"),
+      std::string::npos);
+  EXPECT_NE(error_of(with("slow_step: 0.25", "slow_step: .nan")).find("must be finite"),
             std::string::npos);
-  EXPECT_NE(error_of(with("slow_step: 0.25", "slow_step: .nan")).find("must be finite"), std::string::npos);
   EXPECT_NE(error_of(with("slow_step: 0.25", "slow_step: 0.25\n  fast_intervals: 2.5"))
                 .find("solver.fast_intervals: must be a positive integer"),
             std::string::npos);
   EXPECT_NE(error_of(with("slow_step: 0.25", "slow_step: 0.25\n  integration_step: 0.05"))
                 .find("integration_step must divide"),
             std::string::npos);
-  EXPECT_NE(error_of(with("duration: 10", "duration: 0")).find("trajectory.duration: must be positive"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(with("duration: 10", "duration: 0")).find("trajectory.duration: must be positive"),
+      std::string::npos);
 }
 
 TEST(ManeuverFile, ExpressionErrorsGivePositionOrTime) {
@@ -97,14 +102,17 @@ TEST(ManeuverFile, ExpressionErrorsGivePositionOrTime) {
   const std::string nonfinite = error_of(with("down: \"-100\"", "down: \"-100 + sqrt(5 - t)\""));
   EXPECT_NE(nonfinite.find("not finite"), std::string::npos) << nonfinite;
   const std::string too_slow = error_of(with("down: \"-100\"", "down: \"-100 - 40*t\""));
-  EXPECT_NE(too_slow.find("desired speed is smaller than the east/down rates"), std::string::npos) << too_slow;
+  EXPECT_NE(too_slow.find("desired speed is smaller than the east/down rates"), std::string::npos)
+      << too_slow;
 }
 
 TEST(ManeuverFile, UnknownModelAndKind) {
-  EXPECT_NE(error_of(with("builtin: bo105", "builtin: ah1g")).find("model.builtin: unknown model 'ah1g'"),
-            std::string::npos);
-  EXPECT_NE(error_of(with("kind: expression", "kind: loop")).find("trajectory.kind: unknown kind 'loop'"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(with("builtin: bo105", "builtin: ah1g")).find("model.builtin: unknown model 'ah1g'"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(with("kind: expression", "kind: loop")).find("trajectory.kind: unknown kind 'loop'"),
+      std::string::npos);
 }
 
 TEST(ManeuverFile, TableTrajectoryAndItsErrors) {
@@ -121,7 +129,8 @@ TEST(ManeuverFile, TableTrajectoryAndItsErrors) {
   write("0,0,0,-100\n1,30,0,-100\n1,60,0,-100\n");
   EXPECT_NE(error_of(text, dir.string()).find("path.csv:4: times must increase"), std::string::npos)
       << error_of(text, dir.string());
-  EXPECT_NE(error_of("trajectory:\n  kind: table\n  file: nothere.csv\n", dir.string()).find("cannot open"),
+  EXPECT_NE(error_of("trajectory:\n  kind: table\n  file: nothere.csv\n", dir.string())
+                .find("cannot open"),
             std::string::npos);
 }
 

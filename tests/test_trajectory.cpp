@@ -29,9 +29,10 @@ TEST(Trajectory, HurdleHopIsThePapersFormulaAtConstantSpeed) {
   const auto traj = make_trajectory(HurdleHop{});
   EXPECT_DOUBLE_EQ(traj->duration_s(), 30.0);
   for (double t : {0.0, 0.5, 3.0, 7.7, 11.0, 15.2, 20.9, 25.0}) {
-    const double expected_down =
-        (t <= 1 || t >= 21) ? -100.0
-                            : -100.0 - 2.5 * (8 + std::cos(6 * pi * (t - 1) / 20) - 9 * std::cos(2 * pi * (t - 1) / 20));
+    const double expected_down = (t <= 1 || t >= 21)
+                                     ? -100.0
+                                     : -100.0 - 2.5 * (8 + std::cos(6 * pi * (t - 1) / 20) -
+                                                       9 * std::cos(2 * pi * (t - 1) / 20));
     const auto p = traj->at(t);
     EXPECT_NEAR(p.position(2), expected_down, 1e-12) << t;
     EXPECT_NEAR(p.position(1), 0.0, 1e-15);
@@ -56,7 +57,9 @@ TEST(Trajectory, SlalomIsThePapersFormula) {
   for (double t : {4.0, 6.0, 12.5, 20.0, 34.0, 36.0}) {
     const double tau = t - 5;
     const double expected = (t <= 5 || t >= 35) ? 0.0
-        : k * (32 * std::sin(2 * pi * tau / 30) - 20 * std::sin(4 * pi * tau / 30) + 2 * std::sin(8 * pi * tau / 30));
+                                                : k * (32 * std::sin(2 * pi * tau / 30) -
+                                                       20 * std::sin(4 * pi * tau / 30) +
+                                                       2 * std::sin(8 * pi * tau / 30));
     EXPECT_NEAR(traj->at(t).position(1), expected, 1e-12) << t;
     EXPECT_NEAR(traj->at(t).velocity.norm(), 30.0, 1e-12);
     expect_consistent_derivatives(*traj, t + 0.01, 1e-5);

@@ -17,11 +17,13 @@ inverse::TssOptions defaults() { return {}; }
 class AcrossVehicles : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(AcrossVehicles, HurdleHopAndSideStepWithinOneMetre) {
-  const auto hop = fly(GetParam(), trajectory::make_trajectory(trajectory::HurdleHop{}), test::sideslip(), defaults());
+  const auto hop = fly(GetParam(), trajectory::make_trajectory(trajectory::HurdleHop{}),
+                       test::sideslip(), defaults());
   ASSERT_TRUE(hop.result.ok()) << hop.result.message;
   EXPECT_LT(hop.metrics.max_position_error_m, 1.0);
   EXPECT_LT(hop.metrics.final_rates_deg_s.maxCoeff(), 1.0);
-  const auto step = fly(GetParam(), trajectory::make_trajectory(trajectory::SideStep{}), test::heading(), defaults());
+  const auto step = fly(GetParam(), trajectory::make_trajectory(trajectory::SideStep{}),
+                        test::heading(), defaults());
   ASSERT_TRUE(step.result.ok()) << step.result.message;
   EXPECT_LT(step.metrics.max_position_error_m, 1.0);
   EXPECT_LT(step.metrics.final_rates_deg_s.maxCoeff(), 1.0);
@@ -30,14 +32,17 @@ TEST_P(AcrossVehicles, HurdleHopAndSideStepWithinOneMetre) {
 INSTANTIATE_TEST_SUITE_P(Helicopters, AcrossVehicles, ::testing::ValuesIn(test::kHelicopters));
 
 TEST(TssSolver, SlowConditionIsMetAtEveryInterval) {
-  const auto f = fly("bo105", trajectory::make_trajectory(trajectory::Slalom{}), test::sideslip(), defaults());
+  const auto f =
+      fly("bo105", trajectory::make_trajectory(trajectory::Slalom{}), test::sideslip(), defaults());
   ASSERT_TRUE(f.result.ok()) << f.result.message;
   ASSERT_EQ(f.result.slow.size(), 160u);
-  for (const auto& s : f.result.slow) EXPECT_LE(s.position_residual_m, 1e-6) << "t = " << s.t_start_s;
+  for (const auto& s : f.result.slow)
+    EXPECT_LE(s.position_residual_m, 1e-6) << "t = " << s.t_start_s;
 }
 
 TEST(TssSolver, ControlsAreSmoothAndTheMeasureDetectsOscillation) {
-  const auto f = fly("bo105", trajectory::make_trajectory(trajectory::HurdleHop{}), test::sideslip(), defaults());
+  const auto f = fly("bo105", trajectory::make_trajectory(trajectory::HurdleHop{}),
+                     test::sideslip(), defaults());
   ASSERT_TRUE(f.result.ok());
   for (int i = 0; i < core::kControlSize; ++i) {
     EXPECT_LT(f.metrics.sign_changes_per_s[i], 1.0) << core::kControlNames[i];
@@ -60,7 +65,8 @@ TEST(TssSolver, AttitudeCommandsAreC1InBothSchemes) {
   for (bool drift : {true, false}) {
     inverse::TssOptions o;
     o.drift_correction = drift;
-    const auto f = fly("bo105", trajectory::make_trajectory(trajectory::Slalom{}), test::sideslip(), o);
+    const auto f =
+        fly("bo105", trajectory::make_trajectory(trajectory::Slalom{}), test::sideslip(), o);
     ASSERT_TRUE(f.result.ok());
     const auto& c = f.result.commands;
     for (double t = o.slow_step_s; t < 39.0; t += o.slow_step_s) {  // at every node
@@ -74,11 +80,12 @@ TEST(TssSolver, AttitudeCommandsAreC1InBothSchemes) {
 }
 
 TEST(TssSolver, ControlsReplayedFromTheInitialStateReproduceTheFlight) {
-  const auto f = fly("lynx", trajectory::make_trajectory(trajectory::HurdleHop{}), test::sideslip(), defaults());
+  const auto f = fly("lynx", trajectory::make_trajectory(trajectory::HurdleHop{}), test::sideslip(),
+                     defaults());
   ASSERT_TRUE(f.result.ok());
-  const auto replay = sim::simulate(*f.model, f.trim.state,
-                                    inverse::ComputedControls{&f.result.commands, &f.result.fast_controls},
-                                    0.0, 30.0);
+  const auto replay = sim::simulate(
+      *f.model, f.trim.state,
+      inverse::ComputedControls{&f.result.commands, &f.result.fast_controls}, 0.0, 30.0);
   double worst = 0.0;
   for (std::size_t k = 0; k < replay.state.size(); ++k) {
     worst = std::max(worst, (replay.state[k] - f.result.flown.state[k]).lpNorm<Eigen::Infinity>());
@@ -87,19 +94,22 @@ TEST(TssSolver, ControlsReplayedFromTheInitialStateReproduceTheFlight) {
 }
 
 TEST(TssSolver, ControlsStayWithinTheirLimits) {
-  const auto f = fly("puma", trajectory::make_trajectory(trajectory::HurdleHop{}), test::sideslip(), defaults());
+  const auto f = fly("puma", trajectory::make_trajectory(trajectory::HurdleHop{}), test::sideslip(),
+                     defaults());
   ASSERT_TRUE(f.result.ok());
   EXPECT_TRUE(f.metrics.within_limits);
 }
 
 TEST(TssSolver, PaperSchemeHurdleHopWithinFiveMetresAndSteady) {
-  const auto f = fly("bo105", trajectory::make_trajectory(trajectory::HurdleHop{}), test::sideslip(), test::paper_scheme());
+  const auto f = fly("bo105", trajectory::make_trajectory(trajectory::HurdleHop{}),
+                     test::sideslip(), test::paper_scheme());
   ASSERT_TRUE(f.result.ok()) << f.result.message;
   EXPECT_LT(f.metrics.max_position_error_m, 5.0);
   EXPECT_LT(f.metrics.final_position_error_m, 5.0);
   EXPECT_LT(f.metrics.final_rates_deg_s.maxCoeff(), 1.0);
   // Open loop is worse than drift-corrected, which is why the latter is the default.
-  const auto d = fly("bo105", trajectory::make_trajectory(trajectory::HurdleHop{}), test::sideslip(), defaults());
+  const auto d = fly("bo105", trajectory::make_trajectory(trajectory::HurdleHop{}),
+                     test::sideslip(), defaults());
   EXPECT_LT(d.metrics.max_position_error_m, f.metrics.max_position_error_m);
 }
 
@@ -108,21 +118,25 @@ TEST(TssSolver, NeglectingFastControlForcesWorsensPaperSchemeTurns) {
   turn.turn_duration_s = 20.0;
   for (auto dir : {trajectory::Turn::Direction::kLeft, trajectory::Turn::Direction::kRight}) {
     turn.direction = dir;
-    const auto with_forces = fly("bo105", trajectory::make_trajectory(turn), test::sideslip(), test::paper_scheme());
+    const auto with_forces =
+        fly("bo105", trajectory::make_trajectory(turn), test::sideslip(), test::paper_scheme());
     inverse::TssOptions neglect = test::paper_scheme();
     neglect.neglect_fast_control_forces = true;
     const auto without = fly("bo105", trajectory::make_trajectory(turn), test::sideslip(), neglect);
     ASSERT_TRUE(with_forces.result.ok() && without.result.ok());
     EXPECT_GT(without.metrics.max_position_error_m, 1.5 * with_forces.metrics.max_position_error_m)
-        << with_forces.metrics.max_position_error_m << " vs " << without.metrics.max_position_error_m;
+        << with_forces.metrics.max_position_error_m << " vs "
+        << without.metrics.max_position_error_m;
   }
 }
 
 TEST(TssSolver, HelixAndRk4PredictorsAgree) {
   inverse::TssOptions rk4 = defaults();
   rk4.predictor = inverse::SlowPredictor::kRk4;
-  const auto a = fly("bo105", trajectory::make_trajectory(trajectory::HurdleHop{}), test::sideslip(), defaults());
-  const auto b = fly("bo105", trajectory::make_trajectory(trajectory::HurdleHop{}), test::sideslip(), rk4);
+  const auto a = fly("bo105", trajectory::make_trajectory(trajectory::HurdleHop{}),
+                     test::sideslip(), defaults());
+  const auto b =
+      fly("bo105", trajectory::make_trajectory(trajectory::HurdleHop{}), test::sideslip(), rk4);
   ASSERT_TRUE(a.result.ok() && b.result.ok());
   double worst = 0.0;
   for (std::size_t i = 0; i < a.result.slow.size(); ++i) {
@@ -144,4 +158,23 @@ TEST(TssSolver, InfeasibleManeuverReportsSaturationWithTimeAndControl) {
   EXPECT_NE(f.result.message.find("saturates at t ="), std::string::npos) << f.result.message;
   // Partial results are kept up to the failure.
   EXPECT_NEAR(f.result.flown.time_s.back(), f.result.end_time_s, 1e-9);
+}
+
+TEST(TssSolver, CvodeVerificationAgreesWithRk4) {
+  inverse::TssOptions cvode = defaults();
+  cvode.verification_integrator = sim::Integrator::kCvode;
+  const auto a = fly("bo105", trajectory::make_trajectory(trajectory::SideStep{}), test::heading(),
+                     defaults());
+  const auto b =
+      fly("bo105", trajectory::make_trajectory(trajectory::SideStep{}), test::heading(), cvode);
+  ASSERT_TRUE(a.result.ok() && b.result.ok());
+  ASSERT_EQ(a.result.flown.state.size(), b.result.flown.state.size());
+  double worst = 0.0;
+  for (std::size_t k = 0; k < a.result.flown.state.size(); ++k) {
+    worst = std::max(worst, (core::position_I(a.result.flown.state[k]) -
+                             core::position_I(b.result.flown.state[k]))
+                                .norm());
+  }
+  EXPECT_LT(worst, 1e-3);  // m: RK4 at 1/32 s against CVODE at 1e-10
+  EXPECT_LT(b.metrics.max_position_error_m, 1.0);
 }

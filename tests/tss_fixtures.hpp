@@ -28,7 +28,8 @@ inline Flight fly(const std::string& heli, trajectory::DesiredTrajectoryPtr desi
   f.trim = inverse::initial_trim(*f.model, *f.desired);
   inverse::TssSolver solver(*f.model, *f.desired, constraint, options);
   f.result = solver.solve(f.trim.state, f.trim.control);
-  f.metrics = inverse::compute_metrics(f.result, *f.desired, f.model->limits(), options.fast_step_s());
+  f.metrics =
+      inverse::compute_metrics(f.result, *f.desired, f.model->limits(), options.fast_step_s());
   return f;
 }
 

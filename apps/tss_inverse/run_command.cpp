@@ -26,7 +26,8 @@ int run_command(int argc, char** argv) {
   app.add_option("-o,--output", csv_path, "CSV output (default: <stem>.csv)");
   app.add_option("--method", method, "tss | lo | integration (overrides solver.method)")
       ->check(CLI::IsMember({"tss", "lo", "integration"}));
-  auto* d = app.add_flag("--drift-correction", drift, "each slow interval starts from the simulated state");
+  auto* d = app.add_flag("--drift-correction", drift,
+                         "each slow interval starts from the simulated state");
   auto* nd = app.add_flag("--no-drift-correction", no_drift, "the paper's open-loop scheme");
   d->excludes(nd);
   app.add_option("--report", report_path, "write the JSON report");
@@ -57,7 +58,8 @@ int run_command(int argc, char** argv) {
   if (csv_path.empty()) csv_path = m.csv_path.empty() ? m.stem + ".csv" : m.csv_path;
 
   const std::clock_t c0 = std::clock();
-  const double trim_speed = m.trim_speed_mps >= 0.0 ? m.trim_speed_mps : m.trajectory->at(0.0).velocity.norm();
+  const double trim_speed =
+      m.trim_speed_mps >= 0.0 ? m.trim_speed_mps : m.trajectory->at(0.0).velocity.norm();
   model::LinearAeroModel model = [&] {
     try {
       return model::make_model(m.helicopter, trim_speed, m.selection);
@@ -68,7 +70,8 @@ int run_command(int argc, char** argv) {
   }();
   const model::TrimResult trim = inverse::initial_trim(model, *m.trajectory);
   if (trim.status != core::SolverStatus::kConverged) {
-    std::fprintf(stderr, "error: %s: initial trim failed: %s\n", maneuver_path.c_str(), trim.message.c_str());
+    std::fprintf(stderr, "error: %s: initial trim failed: %s\n", maneuver_path.c_str(),
+                 trim.message.c_str());
     return kInverseFailed;
   }
   inverse::Constraint constraint = m.constraint;
@@ -88,7 +91,8 @@ int run_command(int argc, char** argv) {
   }
   if (!quiet) std::printf("%s\n  wrote %s\n", io::summary_line(run).c_str(), csv_path.c_str());
   if (!result.ok()) {
-    std::fprintf(stderr, "error: %s: inverse simulation failed: %s (results up to t = %.3f s written)\n",
+    std::fprintf(stderr,
+                 "error: %s: inverse simulation failed: %s (results up to t = %.3f s written)\n",
                  maneuver_path.c_str(), result.message.c_str(), result.end_time_s);
     return kInverseFailed;
   }

@@ -20,9 +20,12 @@ namespace tss::io {
 
 const char* to_string(Method m) {
   switch (m) {
-    case Method::kTss: return "tss";
-    case Method::kLo: return "lo";
-    case Method::kIntegration: return "integration";
+    case Method::kTss:
+      return "tss";
+    case Method::kLo:
+      return "lo";
+    case Method::kIntegration:
+      return "integration";
   }
   return "?";
 }
@@ -77,14 +80,16 @@ void check_finite_everywhere(const Context& c, const YAML::Node& node, const std
                              const trajectory::ScalarFunction& f, double duration) {
   for (double t = 0.0; t <= duration + 1e-9; t += 0.01) {
     const auto d = f.eval(t);
-    if (!std::isfinite(d.value) || !std::isfinite(d.d1) || !std::isfinite(d.d2) || !std::isfinite(d.d3)) {
+    if (!std::isfinite(d.value) || !std::isfinite(d.d1) || !std::isfinite(d.d2) ||
+        !std::isfinite(d.d3)) {
       c.r.fail(node, field + ": the expression is not finite (or not smooth) at t = " +
                          std::to_string(t) + " s");
     }
   }
 }
 
-DesiredTrajectoryPtr expression_trajectory(const Context& c, const YAML::Node& tr, double duration) {
+DesiredTrajectoryPtr expression_trajectory(const Context& c, const YAML::Node& tr,
+                                           double duration) {
   c.r.reject_unknown_keys(tr, {"kind", "duration", "speed", "north", "east", "down", "track_deg"},
                           "trajectory");
   auto field = [&](const char* key) {
@@ -98,17 +103,23 @@ DesiredTrajectoryPtr expression_trajectory(const Context& c, const YAML::Node& t
   if (!tr["down"]) c.r.fail(tr, "missing required field 'trajectory.down'");
   auto down = field("down");
   if (tr["north"]) {
-    if (tr["speed"] || tr["track_deg"]) c.r.fail(tr["north"], "trajectory: give north or speed, not both");
+    if (tr["speed"] || tr["track_deg"])
+      c.r.fail(tr["north"], "trajectory: give north or speed, not both");
     if (!tr["east"]) c.r.fail(tr, "missing required field 'trajectory.east'");
-    return std::make_shared<trajectory::NorthEastDownTrajectory>(field("north"), field("east"), down, duration);
+    return std::make_shared<trajectory::NorthEastDownTrajectory>(field("north"), field("east"),
+                                                                 down, duration);
   }
-  if (!tr["speed"]) c.r.fail(tr, "missing required field 'trajectory.speed' (or 'trajectory.north')");
+  if (!tr["speed"])
+    c.r.fail(tr, "missing required field 'trajectory.speed' (or 'trajectory.north')");
   if (tr["track_deg"]) {
     if (tr["east"]) c.r.fail(tr["track_deg"], "trajectory: give east or track_deg, not both");
-    return std::make_shared<trajectory::SpeedTrackDownTrajectory>(field("speed"), field("track_deg"), down, duration);
+    return std::make_shared<trajectory::SpeedTrackDownTrajectory>(
+        field("speed"), field("track_deg"), down, duration);
   }
-  if (!tr["east"]) c.r.fail(tr, "missing required field 'trajectory.east' (or 'trajectory.track_deg')");
-  return std::make_shared<trajectory::SpeedEastDownTrajectory>(field("speed"), field("east"), down, duration);
+  if (!tr["east"])
+    c.r.fail(tr, "missing required field 'trajectory.east' (or 'trajectory.track_deg')");
+  return std::make_shared<trajectory::SpeedEastDownTrajectory>(field("speed"), field("east"), down,
+                                                               duration);
 }
 
 DesiredTrajectoryPtr table_trajectory(const Context& c, const YAML::Node& tr, double& duration) {
@@ -132,7 +143,8 @@ DesiredTrajectoryPtr table_trajectory(const Context& c, const YAML::Node& tr, do
       throw InputError(path.string(), row, "expected four numbers t,R_N,R_E,R_D");
     }
     if (!t.empty() && !(v[0] > t.back())) {
-      throw InputError(path.string(), row, "times must increase (t = " + std::to_string(v[0]) + ")");
+      throw InputError(path.string(), row,
+                       "times must increase (t = " + std::to_string(v[0]) + ")");
     }
     t.push_back(v[0]);
     n.push_back(v[1]);
@@ -140,15 +152,17 @@ DesiredTrajectoryPtr table_trajectory(const Context& c, const YAML::Node& tr, do
     d.push_back(v[3]);
   }
   if (t.size() < 2) throw InputError(path.string(), row, "a table needs at least two rows");
-  if (std::abs(t.front()) > 1e-12) throw InputError(path.string(), 2, "the table must start at t = 0");
+  if (std::abs(t.front()) > 1e-12)
+    throw InputError(path.string(), 2, "the table must start at t = 0");
   if (!tr["duration"]) duration = t.back();
   return std::make_shared<trajectory::NorthEastDownTrajectory>(
-      std::make_shared<trajectory::CubicSpline>(t, n), std::make_shared<trajectory::CubicSpline>(t, e),
+      std::make_shared<trajectory::CubicSpline>(t, n),
+      std::make_shared<trajectory::CubicSpline>(t, e),
       std::make_shared<trajectory::CubicSpline>(t, d), duration);
 }
 
-DesiredTrajectoryPtr builtin_trajectory(const Context& c, const YAML::Node& tr, const std::string& kind,
-                                        double& duration) {
+DesiredTrajectoryPtr builtin_trajectory(const Context& c, const YAML::Node& tr,
+                                        const std::string& kind, double& duration) {
   auto num = [&](const char* key, double fallback) {
     return optional_number(c, tr, key, std::string("trajectory.") + key, fallback);
   };
@@ -156,7 +170,9 @@ DesiredTrajectoryPtr builtin_trajectory(const Context& c, const YAML::Node& tr, 
     return optional_positive(c, tr, key, std::string("trajectory.") + key, fallback);
   };
   if (kind == "hurdle_hop") {
-    c.r.reject_unknown_keys(tr, {"kind", "duration", "speed", "height", "start", "hop_duration", "altitude"}, "trajectory");
+    c.r.reject_unknown_keys(
+        tr, {"kind", "duration", "speed", "height", "start", "hop_duration", "altitude"},
+        "trajectory");
     trajectory::HurdleHop m;
     m.duration_s = pos("duration", m.duration_s);
     m.speed_mps = pos("speed", m.speed_mps);
@@ -168,7 +184,9 @@ DesiredTrajectoryPtr builtin_trajectory(const Context& c, const YAML::Node& tr, 
     return trajectory::make_trajectory(m);
   }
   if (kind == "slalom") {
-    c.r.reject_unknown_keys(tr, {"kind", "duration", "speed", "lateral_scale", "start", "slalom_duration", "altitude"}, "trajectory");
+    c.r.reject_unknown_keys(
+        tr, {"kind", "duration", "speed", "lateral_scale", "start", "slalom_duration", "altitude"},
+        "trajectory");
     trajectory::Slalom m;
     m.duration_s = pos("duration", m.duration_s);
     m.speed_mps = pos("speed", m.speed_mps);
@@ -180,7 +198,8 @@ DesiredTrajectoryPtr builtin_trajectory(const Context& c, const YAML::Node& tr, 
     return trajectory::make_trajectory(m);
   }
   if (kind == "side_step") {
-    c.r.reject_unknown_keys(tr, {"kind", "duration", "distance", "start", "step_duration", "altitude"}, "trajectory");
+    c.r.reject_unknown_keys(
+        tr, {"kind", "duration", "distance", "start", "step_duration", "altitude"}, "trajectory");
     trajectory::SideStep m;
     m.duration_s = pos("duration", m.duration_s);
     m.distance_m = num("distance", m.distance_m);
@@ -191,13 +210,17 @@ DesiredTrajectoryPtr builtin_trajectory(const Context& c, const YAML::Node& tr, 
     return trajectory::make_trajectory(m);
   }
   // turn
-  c.r.reject_unknown_keys(tr, {"kind", "direction", "initial_speed", "final_speed", "turn_angle_deg", "start",
-                               "turn_duration", "settle", "altitude"}, "trajectory");
+  c.r.reject_unknown_keys(tr,
+                          {"kind", "direction", "initial_speed", "final_speed", "turn_angle_deg",
+                           "start", "turn_duration", "settle", "altitude"},
+                          "trajectory");
   trajectory::Turn m;
   if (tr["direction"]) {
     const std::string dir = tr["direction"].Scalar();
-    if (dir != "left" && dir != "right") c.r.fail(tr["direction"], "trajectory.direction: expected left or right, got '" + dir + "'");
-    m.direction = dir == "left" ? trajectory::Turn::Direction::kLeft : trajectory::Turn::Direction::kRight;
+    if (dir != "left" && dir != "right")
+      c.r.fail(tr["direction"], "trajectory.direction: expected left or right, got '" + dir + "'");
+    m.direction =
+        dir == "left" ? trajectory::Turn::Direction::kLeft : trajectory::Turn::Direction::kRight;
   }
   m.initial_speed_mps = pos("initial_speed", m.initial_speed_mps);
   m.final_speed_mps = pos("final_speed", m.final_speed_mps);
@@ -221,7 +244,8 @@ void parse_model_section(const Context& c, const YAML::Node& node, Maneuver& m) 
       const std::string name = node["builtin"] ? node["builtin"].Scalar() : "bo105";
       const auto names = builtin_model_names();
       if (std::find(names.begin(), names.end(), name) == names.end()) {
-        c.r.fail(node["builtin"], "model.builtin: unknown model '" + name + "' (known: bo105, lynx, puma)");
+        c.r.fail(node["builtin"],
+                 "model.builtin: unknown model '" + name + "' (known: bo105, lynx, puma)");
       }
       m.helicopter = load_builtin_model(name);
     }
@@ -232,7 +256,8 @@ void parse_model_section(const Context& c, const YAML::Node& node, Maneuver& m) 
   }
   if (node["trim_speed"]) {
     m.trim_speed_mps = c.r.number(node["trim_speed"], "model.trim_speed");
-    if (m.trim_speed_mps < 0.0) c.r.fail(node["trim_speed"], "model.trim_speed: must not be negative");
+    if (m.trim_speed_mps < 0.0)
+      c.r.fail(node["trim_speed"], "model.trim_speed: must not be negative");
   }
   if (optional_bool(c, node, "interpolate", "model.interpolate", false)) {
     m.selection = model::ConditionSelection::kInterpolate;
@@ -240,51 +265,70 @@ void parse_model_section(const Context& c, const YAML::Node& node, Maneuver& m) 
 }
 
 void parse_solver_section(const Context& c, const YAML::Node& s, Maneuver& m) {
-  c.r.reject_unknown_keys(s, {"method", "slow_step", "fast_intervals", "integration_step", "lo_delay",
-                              "drift_correction", "drift_bandwidth", "predictor", "neglect_fast_control_forces",
-                              "attitude_filter_frequency", "attitude_filter_damping", "fast_rate_time",
-                              "integrator"}, "solver");
+  c.r.reject_unknown_keys(
+      s,
+      {"method", "slow_step", "fast_intervals", "integration_step", "lo_delay", "drift_correction",
+       "drift_bandwidth", "predictor", "neglect_fast_control_forces", "attitude_filter_frequency",
+       "attitude_filter_damping", "fast_rate_time", "integrator"},
+      "solver");
   auto& o = m.tss;
   if (s["method"]) {
     const std::string method = s["method"].Scalar();
-    if (method == "tss") m.method = Method::kTss;
-    else if (method == "lo") m.method = Method::kLo;
-    else if (method == "integration") m.method = Method::kIntegration;
-    else c.r.fail(s["method"], "solver.method: expected tss, lo or integration, got '" + method + "'");
+    if (method == "tss")
+      m.method = Method::kTss;
+    else if (method == "lo")
+      m.method = Method::kLo;
+    else if (method == "integration")
+      m.method = Method::kIntegration;
+    else
+      c.r.fail(s["method"], "solver.method: expected tss, lo or integration, got '" + method + "'");
   }
   o.slow_step_s = optional_positive(c, s, "slow_step", "solver.slow_step", o.slow_step_s);
   if (s["fast_intervals"]) {
     const double n = c.r.number(s["fast_intervals"], "solver.fast_intervals");
     if (!(n >= 1.0) || n != std::floor(n) || n > 1000) {
-      c.r.fail(s["fast_intervals"], "solver.fast_intervals: must be a positive integer, got " + s["fast_intervals"].Scalar());
+      c.r.fail(s["fast_intervals"], "solver.fast_intervals: must be a positive integer, got " +
+                                        s["fast_intervals"].Scalar());
     }
     o.fast_intervals = static_cast<int>(n);
   }
-  o.integration_step_s = optional_positive(c, s, "integration_step", "solver.integration_step", o.integration_step_s);
+  o.integration_step_s =
+      optional_positive(c, s, "integration_step", "solver.integration_step", o.integration_step_s);
   m.lo_delay_s = optional_positive(c, s, "lo_delay", "solver.lo_delay", m.lo_delay_s);
-  o.drift_correction = optional_bool(c, s, "drift_correction", "solver.drift_correction", o.drift_correction);
-  o.drift_bandwidth_rad_s = optional_positive(c, s, "drift_bandwidth", "solver.drift_bandwidth", o.drift_bandwidth_rad_s);
-  o.neglect_fast_control_forces = optional_bool(c, s, "neglect_fast_control_forces",
-                                                "solver.neglect_fast_control_forces", o.neglect_fast_control_forces);
-  o.attitude_filter_frequency_rad_s = optional_positive(c, s, "attitude_filter_frequency",
-                                                        "solver.attitude_filter_frequency", o.attitude_filter_frequency_rad_s);
-  o.attitude_filter_damping = optional_positive(c, s, "attitude_filter_damping", "solver.attitude_filter_damping",
-                                                o.attitude_filter_damping);
+  o.drift_correction =
+      optional_bool(c, s, "drift_correction", "solver.drift_correction", o.drift_correction);
+  o.drift_bandwidth_rad_s =
+      optional_positive(c, s, "drift_bandwidth", "solver.drift_bandwidth", o.drift_bandwidth_rad_s);
+  o.neglect_fast_control_forces =
+      optional_bool(c, s, "neglect_fast_control_forces", "solver.neglect_fast_control_forces",
+                    o.neglect_fast_control_forces);
+  o.attitude_filter_frequency_rad_s =
+      optional_positive(c, s, "attitude_filter_frequency", "solver.attitude_filter_frequency",
+                        o.attitude_filter_frequency_rad_s);
+  o.attitude_filter_damping = optional_positive(
+      c, s, "attitude_filter_damping", "solver.attitude_filter_damping", o.attitude_filter_damping);
   if (s["fast_rate_time"]) {
     o.fast_rate_time_s = c.r.number(s["fast_rate_time"], "solver.fast_rate_time");
-    if (o.fast_rate_time_s < 0.0) c.r.fail(s["fast_rate_time"], "solver.fast_rate_time: must not be negative");
+    if (o.fast_rate_time_s < 0.0)
+      c.r.fail(s["fast_rate_time"], "solver.fast_rate_time: must not be negative");
   }
   if (s["predictor"]) {
     const std::string p = s["predictor"].Scalar();
-    if (p == "helix") o.predictor = inverse::SlowPredictor::kCubicHelix;
-    else if (p == "rk4") o.predictor = inverse::SlowPredictor::kRk4;
-    else c.r.fail(s["predictor"], "solver.predictor: expected helix or rk4, got '" + p + "'");
+    if (p == "helix")
+      o.predictor = inverse::SlowPredictor::kCubicHelix;
+    else if (p == "rk4")
+      o.predictor = inverse::SlowPredictor::kRk4;
+    else
+      c.r.fail(s["predictor"], "solver.predictor: expected helix or rk4, got '" + p + "'");
   }
   if (s["integrator"]) {
     const std::string p = s["integrator"].Scalar();
-    if (p == "rk4") o.verification_integrator = sim::Integrator::kRk4;
-    else if (p == "cvode") o.verification_integrator = sim::Integrator::kCvode;
-    else c.r.fail(s["integrator"], "solver.integrator: expected rk4 or cvode, got '" + p + "'");
+    if (p == "rk4")
+      o.verification_integrator = sim::Integrator::kRk4;
+    else if (p == "cvode")
+      o.verification_integrator = sim::Integrator::kCvode;
+    else
+      c.r.fail(s["integrator"], "solver.integrator: expected rk4 or cvode, got '" + p + "'");
   }
   std::string why;
   if (!o.is_valid(&why)) c.r.fail(s, "solver: " + why);
@@ -299,11 +343,13 @@ Maneuver parse_maneuver(const std::string& yaml_text, const std::string& file_la
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::ParserException& e) {
-    throw InputError(file_label, e.mark.line + 1,
-                     "YAML syntax error at column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
+    throw InputError(
+        file_label, e.mark.line + 1,
+        "YAML syntax error at column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
   if (!root.IsMap()) throw InputError(file_label, 1, "expected a mapping at the top level");
-  c.r.reject_unknown_keys(root, {"name", "model", "trajectory", "constraint", "solver", "output"}, "");
+  c.r.reject_unknown_keys(root, {"name", "model", "trajectory", "constraint", "solver", "output"},
+                          "");
 
   Maneuver m;
   m.file = file_label;
@@ -319,7 +365,8 @@ Maneuver parse_maneuver(const std::string& yaml_text, const std::string& file_la
   double duration = 0.0;
   try {  // integrating R_N fails where the speed cannot contain the east and down rates
     if (kind == "expression") {
-      duration = c.r.positive(c.r.require(tr, "duration", "trajectory.duration"), "trajectory.duration");
+      duration =
+          c.r.positive(c.r.require(tr, "duration", "trajectory.duration"), "trajectory.duration");
       m.trajectory = expression_trajectory(c, tr, duration);
     } else if (kind == "table") {
       if (tr["duration"]) duration = c.r.positive(tr["duration"], "trajectory.duration");
@@ -338,7 +385,8 @@ Maneuver parse_maneuver(const std::string& yaml_text, const std::string& file_la
   if (root["constraint"]) {
     const YAML::Node k = root["constraint"];
     c.r.reject_unknown_keys(k, {"sideslip_deg", "heading_deg"}, "constraint");
-    if (k["sideslip_deg"] && k["heading_deg"]) c.r.fail(k, "constraint: give sideslip_deg or heading_deg, not both");
+    if (k["sideslip_deg"] && k["heading_deg"])
+      c.r.fail(k, "constraint: give sideslip_deg or heading_deg, not both");
     if (k["heading_deg"]) {
       m.constraint = {inverse::ExtraCondition::kHeading,
                       core::deg_to_rad(c.r.number(k["heading_deg"], "constraint.heading_deg"))};

@@ -19,7 +19,9 @@ std::ofstream open_for_writing(const std::string& path) {
   return out;
 }
 
-const char* scheme(const Maneuver& m) { return m.tss.drift_correction ? "drift-corrected" : "paper"; }
+const char* scheme(const Maneuver& m) {
+  return m.tss.drift_correction ? "drift-corrected" : "paper";
+}
 
 std::string status_name(const inverse::InverseResult& r) {
   return r.ok() ? "ok" : std::string(core::to_string(r.status));
@@ -35,7 +37,8 @@ void write_csv(const std::string& path, const RunDescription& run) {
   out << "t,R_N,R_E,R_D,R_N_des,R_E_des,R_D_des,V,beta_deg,phi_deg,theta_deg,psi_deg,"
          "p_deg_s,q_deg_s,r_deg_s,delta_A,delta_B,delta_C,delta_P,"
          "delta_A_frac,delta_B_frac,delta_C_frac,delta_P_frac,"
-         "phi_cmd_deg,theta_cmd_deg,psi_cmd_deg,delta_A_bar,delta_B_bar,delta_P_bar,position_error_m\n";
+         "phi_cmd_deg,theta_cmd_deg,psi_cmd_deg,delta_A_bar,delta_B_bar,delta_P_bar,position_error_"
+         "m\n";
   char line[1024];
   for (std::size_t k = 0; k < r.flown.time_s.size(); ++k) {
     const double t = r.flown.time_s[k];
@@ -57,9 +60,10 @@ void write_csv(const std::string& path, const RunDescription& run) {
                   t, x(kRN), x(kRE), x(kRD), des.position(0), des.position(1), des.position(2), V,
                   rad_to_deg(beta), rad_to_deg(x(kPhi)), rad_to_deg(x(kTheta)), rad_to_deg(x(kPsi)),
                   rad_to_deg(x(kP)), rad_to_deg(x(kQ)), rad_to_deg(x(kR)), u(kDeltaA), u(kDeltaB),
-                  u(kDeltaC), u(kDeltaP), lim.fraction(kDeltaA, u(kDeltaA)), lim.fraction(kDeltaB, u(kDeltaB)),
-                  lim.fraction(kDeltaC, u(kDeltaC)), lim.fraction(kDeltaP, u(kDeltaP)), rad_to_deg(cmd(1)),
-                  rad_to_deg(cmd(2)), rad_to_deg(cmd(3)), bar(0), bar(1), bar(2),
+                  u(kDeltaC), u(kDeltaP), lim.fraction(kDeltaA, u(kDeltaA)),
+                  lim.fraction(kDeltaB, u(kDeltaB)), lim.fraction(kDeltaC, u(kDeltaC)),
+                  lim.fraction(kDeltaP, u(kDeltaP)), rad_to_deg(cmd(1)), rad_to_deg(cmd(2)),
+                  rad_to_deg(cmd(3)), bar(0), bar(1), bar(2),
                   (position_I(x) - des.position).norm());
     out << line;
   }
@@ -93,9 +97,11 @@ void write_report(const std::string& path, const RunDescription& run) {
   j["final_rates_deg_s"] = {m.final_rates_deg_s(0), m.final_rates_deg_s(1), m.final_rates_deg_s(2)};
   j["control_sign_changes_per_s"] = m.sign_changes_per_s;
   j["saturated"] = r.failed_control >= 0 || !m.within_limits;
-  j["saturated_control"] = r.failed_control >= 0 ? nlohmann::json(std::string(core::kControlNames[r.failed_control]))
-                                                  : nlohmann::json(nullptr);
-  j["failure_time_s"] = std::isnan(r.failure_time_s) ? nlohmann::json(nullptr) : nlohmann::json(r.failure_time_s);
+  j["saturated_control"] = r.failed_control >= 0
+                               ? nlohmann::json(std::string(core::kControlNames[r.failed_control]))
+                               : nlohmann::json(nullptr);
+  j["failure_time_s"] =
+      std::isnan(r.failure_time_s) ? nlohmann::json(nullptr) : nlohmann::json(r.failure_time_s);
   j["end_time_s"] = r.end_time_s;
   j["duration_s"] = run.maneuver->trajectory->duration_s();
   std::ofstream out = open_for_writing(path);
@@ -106,13 +112,14 @@ void write_report(const std::string& path, const RunDescription& run) {
 std::string summary_line(const RunDescription& run) {
   const auto& r = *run.result;
   char line[512];
-  std::snprintf(line, sizeof line,
-                "%s (%s) %s on %s: %s; CPU %.4f s, %llu derivative evaluations; position error max %.3f m, "
-                "final %.3f m; saturated: %s",
-                to_string(run.maneuver->method), scheme(*run.maneuver), run.maneuver->name.c_str(),
-                run.model->name().c_str(), status_name(r).c_str(), run.cpu_seconds_total,
-                static_cast<unsigned long long>(r.stats.rhs_total()), run.metrics->max_position_error_m,
-                run.metrics->final_position_error_m, r.failed_control >= 0 ? "yes" : "no");
+  std::snprintf(
+      line, sizeof line,
+      "%s (%s) %s on %s: %s; CPU %.4f s, %llu derivative evaluations; position error max %.3f m, "
+      "final %.3f m; saturated: %s",
+      to_string(run.maneuver->method), scheme(*run.maneuver), run.maneuver->name.c_str(),
+      run.model->name().c_str(), status_name(r).c_str(), run.cpu_seconds_total,
+      static_cast<unsigned long long>(r.stats.rhs_total()), run.metrics->max_position_error_m,
+      run.metrics->final_position_error_m, r.failed_control >= 0 ? "yes" : "no");
   return line;
 }
 

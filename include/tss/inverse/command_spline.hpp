@@ -44,7 +44,8 @@ class CommandSpline {
     const double s = (t - t0_ - dt_ * static_cast<double>(k)) / dt_;
     const double h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s;
     const double h01 = -2 * s * s * s + 3 * s * s, h11 = s * s * s - s * s;
-    value = h00 * values_[k] + h10 * dt_ * slopes_[k] + h01 * values_[k + 1] + h11 * dt_ * slopes_[k + 1];
+    value = h00 * values_[k] + h10 * dt_ * slopes_[k] + h01 * values_[k + 1] +
+            h11 * dt_ * slopes_[k + 1];
     const double d00 = (6 * s * s - 6 * s) / dt_, d10 = 3 * s * s - 4 * s + 1;
     const double d01 = (-6 * s * s + 6 * s) / dt_, d11 = 3 * s * s - 2 * s;
     rate = d00 * values_[k] + d10 * slopes_[k] + d01 * values_[k + 1] + d11 * slopes_[k + 1];

@@ -54,7 +54,8 @@ class FastProblem {
     core::State x_end = integrate(x0, t0, commands, u);
     core::Vector3<double> r = residual(x_end, target_attitude, target_rate);
     Eigen::PartialPivLU<core::Matrix3<double>> lu;
-    for (result.iterations = 0; result.iterations < options_.max_newton_iterations; ++result.iterations) {
+    for (result.iterations = 0; result.iterations < options_.max_newton_iterations;
+         ++result.iterations) {
       if (!r.allFinite()) {
         result.status = core::SolverStatus::kNonFinite;
         break;
@@ -69,7 +70,8 @@ class FastProblem {
         for (int j = 0; j < 3; ++j) {
           core::Vector3<double> up = u;
           up(j) += h;
-          J.col(j) = (residual(integrate(x0, t0, commands, up), target_attitude, target_rate) - r) / h;
+          J.col(j) =
+              (residual(integrate(x0, t0, commands, up), target_attitude, target_rate) - r) / h;
         }
         lu.compute(J);
       }

@@ -15,7 +15,8 @@ struct RunMetrics {
   double max_position_error_m = 0.0;
   double final_position_error_m = 0.0;
   core::Vector3<double> peak_rates_deg_s = core::Vector3<double>::Zero();
-  core::Vector3<double> final_rates_deg_s = core::Vector3<double>::Zero();  // max |p|,|q|,|r| over the last 2 s
+  core::Vector3<double> final_rates_deg_s =
+      core::Vector3<double>::Zero();  // max |p|,|q|,|r| over the last 2 s
   bool within_limits = true;
   // Oscillation measure: sign changes per second of the control increment from one delta_t
   // to the next, counting increments above 1e-4 of the control's range. A smooth control
@@ -24,7 +25,8 @@ struct RunMetrics {
   std::array<double, core::kControlSize> sign_changes_per_s{};
 };
 
-inline RunMetrics compute_metrics(const InverseResult& run, const trajectory::DesiredTrajectory& desired,
+inline RunMetrics compute_metrics(const InverseResult& run,
+                                  const trajectory::DesiredTrajectory& desired,
                                   const model::ControlLimits& limits, double fast_step_s) {
   RunMetrics m;
   const auto& f = run.flown;

@@ -17,13 +17,13 @@ struct Constraint {
 };
 
 struct TssOptions {
-  double slow_step_s = 0.25;          // Delta_t
-  int fast_intervals = 4;             // N, delta_t = Delta_t / N
+  double slow_step_s = 0.25;               // Delta_t
+  int fast_intervals = 4;                  // N, delta_t = Delta_t / N
   double integration_step_s = 1.0 / 32.0;  // delta_eta (RK4)
-  bool drift_correction = true;       // interleave slow, fast and verification (default)
-  double drift_bandwidth_rad_s = 1.0;  // critically damped decay of the tracking error
+  bool drift_correction = true;            // interleave slow, fast and verification (default)
+  double drift_bandwidth_rad_s = 1.0;      // critically damped decay of the tracking error
   SlowPredictor predictor = SlowPredictor::kCubicHelix;
-  bool neglect_fast_control_forces = false;  // u_F_bar' = 0 in the slow forces (paper Fig. 10)
+  bool neglect_fast_control_forces = false;       // u_F_bar' = 0 in the slow forces (paper Fig. 10)
   double attitude_filter_frequency_rad_s = 20.0;  // omega_n of the command filter
   double attitude_filter_damping = 1.0;           // zeta of the command filter
   // Feed the filter 2 zeta / omega_n ahead to cancel its lag. Off by default: it halves the
@@ -48,7 +48,8 @@ struct TssOptions {
       if (why) *why = m;
       return false;
     };
-    if (!(slow_step_s > 0.0) || !std::isfinite(slow_step_s)) return fail("slow_step must be positive");
+    if (!(slow_step_s > 0.0) || !std::isfinite(slow_step_s))
+      return fail("slow_step must be positive");
     if (fast_intervals < 1) return fail("fast_intervals must be a positive integer");
     if (!(integration_step_s > 0.0) || !std::isfinite(integration_step_s))
       return fail("integration_step must be positive");
@@ -56,7 +57,8 @@ struct TssOptions {
     if (std::abs(ratio - std::round(ratio)) > 1e-9 || std::round(ratio) < 1.0)
       return fail("integration_step must divide delta_t = slow_step / fast_intervals");
     if (!(drift_bandwidth_rad_s > 0.0)) return fail("drift_bandwidth must be positive");
-    if (!(attitude_filter_frequency_rad_s > 0.0)) return fail("attitude filter frequency must be positive");
+    if (!(attitude_filter_frequency_rad_s > 0.0))
+      return fail("attitude filter frequency must be positive");
     if (!(attitude_filter_damping > 0.0)) return fail("attitude filter damping must be positive");
     if (!(fast_rate_time_s >= 0.0)) return fail("fast_rate_time must not be negative");
     return true;

@@ -14,8 +14,8 @@ namespace tss::inverse {
 
 struct SlowRecord {
   double t_start_s = 0.0;
-  SlowControl z = SlowControl::Zero();           // (delta_C, phi, theta, psi)
-  core::Vector3<double> fast_controls_bar;       // quasi-steady (delta_A, delta_B, delta_P)
+  SlowControl z = SlowControl::Zero();      // (delta_C, phi, theta, psi)
+  core::Vector3<double> fast_controls_bar;  // quasi-steady (delta_A, delta_B, delta_P)
   double position_residual_m = 0.0;
   int evaluations = 0;
 };
@@ -45,9 +45,9 @@ struct InverseResult {
   double end_time_s = 0.0;  // how far the controls were computed
 
   std::vector<SlowRecord> slow;
-  CommandSpline commands;                      // C1 delta_C and attitude commands
-  sim::PiecewiseConstantControl fast_controls; // (delta_A, delta_B, ., delta_P) per delta_t
-  sim::Trajectory flown;                       // verifying forward simulation
+  CommandSpline commands;                       // C1 delta_C and attitude commands
+  sim::PiecewiseConstantControl fast_controls;  // (delta_A, delta_B, ., delta_P) per delta_t
+  sim::Trajectory flown;                        // verifying forward simulation
   InverseStats stats;
 
   bool ok() const { return status == core::SolverStatus::kConverged; }

@@ -7,9 +7,8 @@
 // at the end of the interval comes from the cubic-helix expansion (eq. 18, Appendix) or from
 // RK4 on eq. 11; the conditions R(t1) = R_target and the extra condition (sideslip or
 // heading) are solved by NLopt LD_SLSQP with bounds, and re-checked after NLopt stops.
-#include <nlopt.hpp>
-
 #include <cmath>
+#include <nlopt.hpp>
 #include <string>
 #include <vector>
 
@@ -29,13 +28,13 @@ struct SlowStart {
 
 struct SlowSolution {
   core::SolverStatus status = core::SolverStatus::kMaxIterations;
-  SlowControl z = SlowControl::Zero();           // (delta_C, phi, theta, psi)
-  core::Vector3<double> fast_controls_bar;       // quasi-steady (delta_A, delta_B, delta_P)
-  trajectory::TrajectoryPoint start_point;       // R, R_dot, R_ddot, R_dddot at t0 with z
+  SlowControl z = SlowControl::Zero();      // (delta_C, phi, theta, psi)
+  core::Vector3<double> fast_controls_bar;  // quasi-steady (delta_A, delta_B, delta_P)
+  trajectory::TrajectoryPoint start_point;  // R, R_dot, R_ddot, R_dddot at t0 with z
   double position_residual_m = 0.0;
   double extra_residual = 0.0;
-  int iterations = 0;                            // objective/constraint evaluations by NLopt
-  int violated_control = -1;                     // role index when saturated
+  int iterations = 0;         // objective/constraint evaluations by NLopt
+  int violated_control = -1;  // role index when saturated
   std::string message;
 };
 
@@ -140,9 +139,9 @@ class SlowProblem {
     QuasiSteady q{{u(core::kDeltaA), u(core::kDeltaB), u(core::kDeltaP)}, core::velocity_I(xdot)};
     if (options_.neglect_fast_control_forces) {
       // The paper's Fig. 10 comparison: fast controls at trim in the force equations.
-      const core::Control u_trim_fast = control_of(z, {trim_control_(core::kDeltaA),
-                                                       trim_control_(core::kDeltaB),
-                                                       trim_control_(core::kDeltaP)});
+      const core::Control u_trim_fast =
+          control_of(z, {trim_control_(core::kDeltaA), trim_control_(core::kDeltaB),
+                         trim_control_(core::kDeltaP)});
       q.acceleration_I = core::velocity_I(f_(x, u_trim_fast));
     }
     return q;
@@ -174,7 +173,8 @@ class SlowProblem {
   }
 
   void update_fast_jacobian(const SlowControl& z) {
-    fast_guess_ << trim_control_(core::kDeltaA), trim_control_(core::kDeltaB), trim_control_(core::kDeltaP);
+    fast_guess_ << trim_control_(core::kDeltaA), trim_control_(core::kDeltaB),
+        trim_control_(core::kDeltaP);
     const core::State x = state_at(start_.velocity_I, z);
     core::Matrix3<double> J;
     const double h = 1e-6;
@@ -200,8 +200,10 @@ class SlowProblem {
     if (options_.predictor == SlowPredictor::kCubicHelix) {
       // Third derivative by differentiating eq. 11 along the flow: jerk = (d a / d V) a.
       const double eps = 1e-3;
-      const core::Vector3<double> ap = quasi_steady(start_.velocity_I + eps * q0.acceleration_I, z).acceleration_I;
-      const core::Vector3<double> am = quasi_steady(start_.velocity_I - eps * q0.acceleration_I, z).acceleration_I;
+      const core::Vector3<double> ap =
+          quasi_steady(start_.velocity_I + eps * q0.acceleration_I, z).acceleration_I;
+      const core::Vector3<double> am =
+          quasi_steady(start_.velocity_I - eps * q0.acceleration_I, z).acceleration_I;
       r.point.jerk = (ap - am) / (2.0 * eps);
       const auto end = trajectory::predict_cubic_helix(r.point, options_.slow_step_s);
       end_position = end.position;
@@ -220,7 +222,8 @@ class SlowProblem {
       r.extra = z(3) - psi_target;
     } else {
       const core::Vector3<double> v_B = core::dcm_IB(z(1), z(2), z(3)).transpose() * mid_velocity;
-      r.extra = std::asin(std::clamp(v_B(1) / mid_velocity.norm(), -1.0, 1.0)) - constraint_.value_rad;
+      r.extra =
+          std::asin(std::clamp(v_B(1) / mid_velocity.norm(), -1.0, 1.0)) - constraint_.value_rad;
     }
     return r;
   }
@@ -228,7 +231,8 @@ class SlowProblem {
   // RK4 on the slow states (R, V) with the quasi-steady acceleration, step delta_eta.
   void integrate_rk4(const SlowControl& z, core::Vector3<double>& end_position,
                      core::Vector3<double>& end_velocity, core::Vector3<double>& mid_velocity) {
-    const int n = std::max(1, static_cast<int>(std::lround(options_.slow_step_s / options_.integration_step_s)));
+    const int n = std::max(
+        1, static_cast<int>(std::lround(options_.slow_step_s / options_.integration_step_s)));
     const double h = options_.slow_step_s / n;
     core::Vector3<double> R = start_.position_I, V = start_.velocity_I;
     mid_velocity = V;

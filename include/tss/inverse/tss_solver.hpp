@@ -22,7 +22,8 @@ namespace detail {
 
 inline double cpu_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
-// Error at tau of e_ddot + 2 w e_dot + w^2 e = 0 from (e0, e_dot0): (e0 + (e_dot0 + w e0) tau) e^-w tau.
+// Error at tau of e_ddot + 2 w e_dot + w^2 e = 0 from (e0, e_dot0): (e0 + (e_dot0 + w e0) tau) e^-w
+// tau.
 inline core::Vector3<double> critically_damped(const core::Vector3<double>& e0,
                                                const core::Vector3<double>& e_dot0, double w,
                                                double tau) {
@@ -30,9 +31,9 @@ inline core::Vector3<double> critically_damped(const core::Vector3<double>& e0,
 }
 
 inline std::string saturation_message(double t, int role, double value, double lo, double hi) {
-  return "control " + std::string(core::kControlNames[role]) + " saturates at t = " +
-         std::to_string(t) + " s: needs " + std::to_string(value) + ", limits [" +
-         std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return "control " + std::string(core::kControlNames[role]) +
+         " saturates at t = " + std::to_string(t) + " s: needs " + std::to_string(value) +
+         ", limits [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
 }
 
 }  // namespace detail
@@ -74,14 +75,15 @@ class TssSolver {
     Dynamics slow_f(model_), fast_f(model_);
     SlowProblem<Model> slow(slow_f, options_, constraint_, u0);
     FastProblem<Model> fast(fast_f, options_);
-    AttitudeFilter filter(options_.attitude_filter_frequency_rad_s, options_.attitude_filter_damping,
-                          options_.attitude_filter_lead);
+    AttitudeFilter filter(options_.attitude_filter_frequency_rad_s,
+                          options_.attitude_filter_damping, options_.attitude_filter_lead);
     filter.reset(core::euler(x0));
     core::State x = x0;
     core::Vector3<double> u_fast(u0(core::kDeltaA), u0(core::kDeltaB), u0(core::kDeltaP));
     const double dt = options_.slow_step_s;
 
-    auto solve_interval = [&](int i, const SlowStart& start, const SlowControl& guess, SlowControl& z) {
+    auto solve_interval = [&](int i, const SlowStart& start, const SlowControl& guess,
+                              SlowControl& z) {
       const double t0 = i * dt;
       const auto des0 = desired_.at(t0), des1 = desired_.at(t0 + dt);
       const core::Vector3<double> target =
@@ -92,13 +94,15 @@ class TssSolver {
       const SlowSolution sol = slow.solve(start, target, guess);
       result.stats.slow.cpu_seconds += detail::cpu_now() - c0;
       result.stats.slow_evaluations += sol.iterations;
-      result.slow.push_back({t0, sol.z, sol.fast_controls_bar, sol.position_residual_m, sol.iterations});
+      result.slow.push_back(
+          {t0, sol.z, sol.fast_controls_bar, sol.position_residual_m, sol.iterations});
       z = sol.z;
       return record_slow_failure(sol, t0, result);
     };
 
     SlowControl z_now;
-    if (intervals == 0 || !solve_interval(0, {core::position_I(x), core::velocity_I(x)}, z0, z_now)) {
+    if (intervals == 0 ||
+        !solve_interval(0, {core::position_I(x), core::velocity_I(x)}, z0, z_now)) {
       result.stats.slow.rhs_evaluations = slow_f.evaluations();
       return;
     }
@@ -107,7 +111,8 @@ class TssSolver {
       SlowControl z_next = z_now;
       if (i + 1 < intervals) {
         double c0 = detail::cpu_now();
-        const SlowStart predicted = slow.predict_end({core::position_I(x), core::velocity_I(x)}, z_now);
+        const SlowStart predicted =
+            slow.predict_end({core::position_I(x), core::velocity_I(x)}, z_now);
         result.stats.slow.cpu_seconds += detail::cpu_now() - c0;
         if (!solve_interval(i + 1, predicted, z_now, z_next)) break;
         result.commands.push_node(0.5 * (z_now + z_next), (z_next - z_now) / dt);
@@ -139,9 +144,11 @@ class TssSolver {
     for (int i = 0; i < intervals; ++i) {
       const double t0 = i * dt;
       const auto des0 = desired_.at(t0);
-      const SlowSolution sol = slow.solve({des0.position, des0.velocity}, desired_.at(t0 + dt).position, z_prev);
+      const SlowSolution sol =
+          slow.solve({des0.position, des0.velocity}, desired_.at(t0 + dt).position, z_prev);
       result.stats.slow_evaluations += sol.iterations;
-      result.slow.push_back({t0, sol.z, sol.fast_controls_bar, sol.position_residual_m, sol.iterations});
+      result.slow.push_back(
+          {t0, sol.z, sol.fast_controls_bar, sol.position_residual_m, sol.iterations});
       if (!record_slow_failure(sol, t0, result)) break;
       solutions.push_back(sol.z);
       z_prev = sol.z;
@@ -152,7 +159,8 @@ class TssSolver {
     for (int i = 1; i <= solved; ++i) {
       const SlowControl& a = solutions[i - 1];
       const SlowControl& b = i < solved ? solutions[i] : a;
-      result.commands.push_node(0.5 * (a + b), i < solved ? SlowControl((b - a) / dt) : SlowControl::Zero());
+      result.commands.push_node(0.5 * (a + b),
+                                i < solved ? SlowControl((b - a) / dt) : SlowControl::Zero());
     }
     result.stats.slow.cpu_seconds = detail::cpu_now() - c0;
     result.end_time_s = solved * dt;
@@ -160,8 +168,8 @@ class TssSolver {
     // 2. The fast problem along the slow solution: slow states from the ideal trajectory.
     c0 = detail::cpu_now();
     FastProblem<Model> fast(fast_f, options_);
-    AttitudeFilter filter(options_.attitude_filter_frequency_rad_s, options_.attitude_filter_damping,
-                          options_.attitude_filter_lead);
+    AttitudeFilter filter(options_.attitude_filter_frequency_rad_s,
+                          options_.attitude_filter_damping, options_.attitude_filter_lead);
     filter.reset(core::euler(x0));
     core::State x = x0;
     core::Vector3<double> u_fast(u0(core::kDeltaA), u0(core::kDeltaB), u0(core::kDeltaP));
@@ -190,7 +198,8 @@ class TssSolver {
         core::position_I(x) = des.position;
       }
       filter.advance(tk, tk + h, result.commands);
-      const FastResult fr = fast.solve(x, tk, result.commands, filter.attitude(), filter.rate(), u_fast);
+      const FastResult fr =
+          fast.solve(x, tk, result.commands, filter.attitude(), filter.rate(), u_fast);
       result.stats.newton_iterations += fr.iterations;
       if (fr.status != core::SolverStatus::kConverged) {
         result.status = fr.status;
@@ -199,8 +208,9 @@ class TssSolver {
           const int role = fr.violated_control;
           const int idx = role == core::kDeltaA ? 0 : role == core::kDeltaB ? 1 : 2;
           result.failed_control = role;
-          result.message = detail::saturation_message(tk, role, fr.fast_controls(idx),
-                                                      model_.limits().min(role), model_.limits().max(role));
+          result.message =
+              detail::saturation_message(tk, role, fr.fast_controls(idx), model_.limits().min(role),
+                                         model_.limits().max(role));
         } else {
           result.message = "fast problem did not converge at t = " + std::to_string(tk) +
                            " s (attitude residual " + std::to_string(fr.residual_rad) + " rad)";
@@ -223,7 +233,7 @@ class TssSolver {
     result.end_time_s = t0;
     if (sol.status == core::SolverStatus::kSaturated) {
       const int role = sol.violated_control;
-      const double value = role == core::kDeltaC ? sol.z(0)
+      const double value = role == core::kDeltaC   ? sol.z(0)
                            : role == core::kDeltaA ? sol.fast_controls_bar(0)
                            : role == core::kDeltaB ? sol.fast_controls_bar(1)
                                                    : sol.fast_controls_bar(2);
@@ -244,8 +254,9 @@ class TssSolver {
     sim::SimulationOptions sim_options;
     sim_options.step_s = options_.integration_step_s;
     sim_options.integrator = options_.verification_integrator;
-    result.flown = sim::simulate(model_, x0, ComputedControls{&result.commands, &result.fast_controls},
-                                 0.0, result.end_time_s, sim_options);
+    result.flown =
+        sim::simulate(model_, x0, ComputedControls{&result.commands, &result.fast_controls}, 0.0,
+                      result.end_time_s, sim_options);
     result.stats.verification.cpu_seconds = detail::cpu_now() - c0;
     result.stats.verification.rhs_evaluations = result.flown.rhs_evaluations;
   }

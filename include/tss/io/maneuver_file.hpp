@@ -14,17 +14,17 @@ enum class Method { kTss, kLo, kIntegration };
 
 struct Maneuver {
   std::string file;
-  std::string name;                 // `name`, else the file's stem
-  std::string stem;                 // file name without directory and extension
+  std::string name;  // `name`, else the file's stem
+  std::string stem;  // file name without directory and extension
   model::Helicopter helicopter;
-  double trim_speed_mps = -1.0;     // < 0: the trajectory's initial speed
+  double trim_speed_mps = -1.0;  // < 0: the trajectory's initial speed
   model::ConditionSelection selection = model::ConditionSelection::kNearest;
   trajectory::DesiredTrajectoryPtr trajectory;
   inverse::Constraint constraint;
   Method method = Method::kTss;
   inverse::TssOptions tss;
   double lo_delay_s = 0.5;
-  std::string csv_path;             // output.csv (relative to the current directory), or ""
+  std::string csv_path;  // output.csv (relative to the current directory), or ""
 };
 
 Maneuver load_maneuver_file(const std::string& path);

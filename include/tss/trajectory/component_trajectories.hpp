@@ -56,8 +56,8 @@ class IntegratedHorizontalTrajectory : public DesiredTrajectory {
     const double tq = std::clamp(t, 0.0, duration_);
     const std::size_t k = std::min(static_cast<std::size_t>(tq / kNodeStep), nodes_.size() - 1);
     const auto extra = integral(static_cast<double>(k) * kNodeStep, tq);
-    p.position << nodes_[k][0] + extra[0] + (t - tq) * h.vn, nodes_[k][1] + extra[1] + (t - tq) * h.ve,
-        d.value;
+    p.position << nodes_[k][0] + extra[0] + (t - tq) * h.vn,
+        nodes_[k][1] + extra[1] + (t - tq) * h.ve, d.value;
     p.velocity << h.vn, h.ve, d.d1;
     p.acceleration << h.an, h.ae, d.d2;
     p.jerk << h.jn, h.je, d.d3;
@@ -77,7 +77,8 @@ class IntegratedHorizontalTrajectory : public DesiredTrajectory {
     const auto n = static_cast<std::size_t>(std::ceil(duration_ / kNodeStep)) + 1;
     nodes_.assign(n, {north0_, east0_});
     for (std::size_t k = 1; k < n; ++k) {
-      const auto cell = integral(static_cast<double>(k - 1) * kNodeStep, static_cast<double>(k) * kNodeStep);
+      const auto cell =
+          integral(static_cast<double>(k - 1) * kNodeStep, static_cast<double>(k) * kNodeStep);
       nodes_[k] = {nodes_[k - 1][0] + cell[0], nodes_[k - 1][1] + cell[1]};
     }
   }
@@ -86,8 +87,9 @@ class IntegratedHorizontalTrajectory : public DesiredTrajectory {
   // cannot contain the prescribed rates.
   static Derivatives3 sqrt_of_squares(double Q, double Q1, double Q2, double t) {
     if (!(Q > 0.0)) {
-      throw std::domain_error("desired speed is smaller than the east/down rates it must contain at t = " +
-                              std::to_string(t) + " s");
+      throw std::domain_error(
+          "desired speed is smaller than the east/down rates it must contain at t = " +
+          std::to_string(t) + " s");
     }
     const double s = std::sqrt(Q);
     return {s, Q1 / (2 * s), Q2 / (2 * s) - Q1 * Q1 / (4 * s * s * s), 0.0};
@@ -141,8 +143,8 @@ class SpeedEastDownTrajectory final : public IntegratedHorizontalTrajectory {
     const Derivatives3 V = speed_->eval(t), E = east_->eval(t), D = down().eval(t);
     const double Q = V.value * V.value - E.d1 * E.d1 - D.d1 * D.d1;
     const double Q1 = 2 * (V.value * V.d1 - E.d1 * E.d2 - D.d1 * D.d2);
-    const double Q2 = 2 * (V.d1 * V.d1 + V.value * V.d2 - E.d2 * E.d2 - E.d1 * E.d3 -
-                           D.d2 * D.d2 - D.d1 * D.d3);
+    const double Q2 =
+        2 * (V.d1 * V.d1 + V.value * V.d2 - E.d2 * E.d2 - E.d1 * E.d3 - D.d2 * D.d2 - D.d1 * D.d3);
     const Derivatives3 vn = sqrt_of_squares(Q, Q1, Q2, t);
     return {vn.value, E.d1, vn.d1, E.d2, vn.d2, E.d3};
   }

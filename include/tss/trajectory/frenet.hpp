@@ -16,7 +16,7 @@ namespace tss::trajectory {
 enum class FrenetBranch { kHelix, kRectilinear, kHover };
 
 struct FrenetOptions {
-  double hover_speed_mps = 0.5;       // below: hover branch
+  double hover_speed_mps = 0.5;         // below: hover branch
   double min_normal_accel_mps2 = 1e-9;  // |n| below: rectilinear branch
 };
 
@@ -53,7 +53,8 @@ inline FrenetFrame frenet_frame(const TrajectoryPoint& p, const FrenetOptions& o
   const core::Vector3<double> c = v.cross(a), c_dot = v.cross(j);
   const double c_norm = c.norm();  // = V |n|
   f.curvature = c_norm / (V * V * V);
-  const double curvature_dot = c.dot(c_dot) / (c_norm * V * V * V) - 3.0 * f.curvature * f.speed_dot / V;
+  const double curvature_dot =
+      c.dot(c_dot) / (c_norm * V * V * V) - 3.0 * f.curvature * f.speed_dot / V;
   f.curvature_ds = curvature_dot / V;
   f.torsion = v.dot(a.cross(j)) / (c_norm * c_norm);
   return f;
@@ -81,7 +82,8 @@ inline PathPrediction predict_cubic_helix(const TrajectoryPoint& p, double tau,
   const double k1 = f.curvature, k1s = f.curvature_ds, k2 = f.torsion;
   const core::Vector3<double> xi(s - s * s * s * k1 * k1 / 6, s * s * k1 / 2 + s * s * s * k1s / 6,
                                  s * s * s * k1 * k2 / 6);
-  const core::Vector3<double> xi_s(1 - s * s * k1 * k1 / 2, s * k1 + s * s * k1s / 2, s * s * k1 * k2 / 2);
+  const core::Vector3<double> xi_s(1 - s * s * k1 * k1 / 2, s * k1 + s * s * k1s / 2,
+                                   s * s * k1 * k2 / 2);
   return {p.position + f.L_IF * xi, f.L_IF * xi_s * s_dot, f.branch};
 }
 

@@ -61,7 +61,8 @@ inline DesiredTrajectoryPtr make_trajectory(const HurdleHop& m) {
   using S = SmoothTransition;
   return std::make_shared<SpeedEastDownTrajectory>(
       std::make_shared<Constant>(m.speed_mps), std::make_shared<Constant>(0.0),
-      std::make_shared<S>(-m.altitude_m, -m.height_m, m.start_s, 0.5 * m.hop_duration_s, S::Shape::kHop),
+      std::make_shared<S>(-m.altitude_m, -m.height_m, m.start_s, 0.5 * m.hop_duration_s,
+                          S::Shape::kHop),
       m.duration_s);
 }
 

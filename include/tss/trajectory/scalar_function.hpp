@@ -68,7 +68,8 @@ class SineSeries final : public ScalarFunction {
     Derivatives3 d;
     if (t <= start_ || t >= end_) return d;
     for (const Term& k : terms_) {
-      const double w = k.omega_rad_s, s = std::sin(w * (t - start_)), c = std::cos(w * (t - start_));
+      const double w = k.omega_rad_s, s = std::sin(w * (t - start_)),
+                   c = std::cos(w * (t - start_));
       d.value += k.amplitude * s;
       d.d1 += k.amplitude * w * c;
       d.d2 -= k.amplitude * w * w * s;

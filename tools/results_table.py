@@ -1,0 +1,99 @@
+#!/usr/bin/env python3
+"""Runs tss_inverse on the shipped maneuvers and prints the README's result tables (Markdown).
+
+Usage: python3 tools/results_table.py [BUILD_DIR]   (default build/release; needs only the
+standard library). Each figure is read from the command's JSON report.
+"""
+import json
+import pathlib
+import subprocess
+import sys
+import tempfile
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+EXE = ROOT / (sys.argv[1] if len(sys.argv) > 1 else "build/release") / "apps/tss_inverse/tss_inverse"
+MANEUVERS = ["hurdle_hop", "slalom_sideslip", "slalom_heading", "side_step",
+             "turn_left_40s", "turn_right_40s", "turn_left_20s", "turn_right_20s"]
+
+
+def run(yaml_text, stem, *args):
+    with tempfile.TemporaryDirectory() as d:
+        path = pathlib.Path(d) / f"{stem}.yaml"
+        path.write_text(yaml_text)
+        proc = subprocess.run([str(EXE), str(path), "--report", "r.json", "-o", "out.csv", "--quiet", *args],
+                              cwd=d, capture_output=True, text=True)
+        return json.loads((pathlib.Path(d) / "r.json").read_text()), proc.returncode
+
+
+def variant(name, solver_extra="", model=None):
+    text = (ROOT / "data/maneuvers" / f"{name}.yaml").read_text()
+    if model:
+        text = text.replace("builtin: bo105", f"builtin: {model}")
+    if solver_extra:
+        text = "\n".join(l for l in text.splitlines() if not l.strip().startswith("attitude_filter_frequency"))
+        text += "\n" + "".join(f"  {kv}\n" for kv in solver_extra.split(";"))
+    return text
+
+
+def row(label, r, code):
+    rates = "/".join(f"{v:.1f}" for v in r["peak_rates_deg_s"])
+    return (f"| {label} | {r['status'] if code in (0, 3) else 'exit ' + str(code)} | "
+            f"{r['max_position_error_m']:.2f} | {r['final_position_error_m']:.2f} | {rates} | "
+            f"{max(r['final_rates_deg_s']):.2f} | {max(r['control_sign_changes_per_s']):.2f} | "
+            f"{r['cpu_seconds'] * 1e3:.1f} | {r['rhs_evaluations']} |")
+
+
+HEADER = ("| {} | status | max error (m) | final error (m) | peak p/q/r (deg/s) | "
+          "rates last 2 s (deg/s) | sign changes (1/s) | CPU (ms) | derivative evaluations |\n"
+          "|---|---|---|---|---|---|---|---|---|")
+
+
+def main():
+    for scheme, args in [("drift-corrected (default)", []), ("paper scheme (--no-drift-correction)",
+                                                               ["--no-drift-correction"])]:
+        print(f"\n**Bo-105, {scheme}**\n")
+        print(HEADER.format("maneuver"))
+        for m in MANEUVERS:
+            r, code = run(variant(m), m, *args)
+            print(row(m, r, code))
+    print("\n**Across vehicles, drift-corrected**\n")
+    print(HEADER.format("vehicle / maneuver"))
+    for heli in ["bo105", "lynx", "puma"]:
+        for m in ["hurdle_hop", "side_step", "slalom_sideslip", "turn_left_40s"]:
+            r, code = run(variant(m, model=heli), m)
+            print(row(f"{heli} {m}", r, code))
+    print("\n**Attitude-command filter (omega_n, zeta = 1), Bo-105**\n")
+    print("| maneuver | scheme | omega_n (rad/s) | lag 2 zeta/omega_n (s) | max error (m) | final error (m) | peak p/q/r (deg/s) |")
+    print("|---|---|---|---|---|---|---|")
+    for m in ["hurdle_hop", "slalom_sideslip", "side_step", "turn_left_20s"]:
+        for args, scheme in [([], "drift"), (["--no-drift-correction"], "paper")]:
+            for wn in [10, 20, 30]:
+                r, code = run(variant(m, f"attitude_filter_frequency: {wn}"), m, *args)
+                rates = "/".join(f"{v:.1f}" for v in r["peak_rates_deg_s"])
+                status = "" if r["status"] == "ok" else f" ({r['status']})"
+                print(f"| {m} | {scheme} | {wn} | {2 / wn:.3f} | {r['max_position_error_m']:.2f}{status} | "
+                      f"{r['final_position_error_m']:.2f} | {rates} |")
+    print("\n**Attitude-command filter across vehicles, drift-corrected hurdle-hop and side-step**\n")
+    print("| vehicle | omega_n (rad/s) | hurdle-hop max error (m) | side-step max error (m) |")
+    print("|---|---|---|---|")
+    for heli in ["bo105", "lynx", "puma"]:
+        for wn in [10, 20, 30]:
+            cells = []
+            for m in ["hurdle_hop", "side_step"]:
+                r, code = run(variant(m, f"attitude_filter_frequency: {wn}", model=heli), m)
+                cells.append(f"{r['max_position_error_m']:.2f}" + ("" if r["status"] == "ok" else
+                             f" ({r['status']} at {r['failure_time_s']:.1f} s)"))
+            print(f"| {heli} | {wn} | {cells[0]} | {cells[1]} |")
+    print("\n**Fast-control forces in the slow problem (paper scheme, Bo-105; the paper's Fig. 10)**\n")
+    print("| maneuver | u_F_bar forces | max error (m) | final error (m) | rates last 2 s (deg/s) |")
+    print("|---|---|---|---|---|")
+    for m in ["turn_left_40s", "turn_right_40s", "turn_left_20s", "turn_right_20s"]:
+        for label, extra in [("included", ""), ("neglected", "neglect_fast_control_forces: true")]:
+            text = variant(m, extra) if extra else variant(m)
+            r, code = run(text, m, "--no-drift-correction")
+            print(f"| {m} | {label} | {r['max_position_error_m']:.2f} | {r['final_position_error_m']:.2f} | "
+                  f"{max(r['final_rates_deg_s']):.2f} |")
+
+
+if __name__ == "__main__":
+    main()
