@@ -339,15 +339,7 @@ void parse_solver_section(const Context& c, const YAML::Node& s, Maneuver& m) {
 Maneuver parse_maneuver(const std::string& yaml_text, const std::string& file_label,
                         const std::string& base_directory) {
   const Context c{detail::FieldReader{file_label}, base_directory};
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(
-        file_label, e.mark.line + 1,
-        "YAML syntax error at column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
-  }
-  if (!root.IsMap()) throw InputError(file_label, 1, "expected a mapping at the top level");
+  const YAML::Node root = detail::load_document(yaml_text, file_label);
   c.r.reject_unknown_keys(root, {"name", "model", "trajectory", "constraint", "solver", "output"},
                           "");
 

@@ -54,15 +54,7 @@ model::ControlLimits control_limits(const detail::FieldReader& r, const YAML::No
 
 model::Helicopter parse_model(const std::string& yaml_text, const std::string& file_label) {
   const detail::FieldReader r{file_label};
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(
-        file_label, e.mark.line + 1,
-        "YAML syntax error at column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
-  }
-  if (!root.IsMap()) throw InputError(file_label, 1, "expected a mapping at the top level");
+  const YAML::Node root = detail::load_document(yaml_text, file_label);
   r.reject_unknown_keys(root,
                         {"name", "source", "gravity_mps2", "mass_kg", "inertia_kgm2",
                          "control_limits_deg", "flight_conditions"},

@@ -15,6 +15,20 @@ inline int line_of(const YAML::Node& node) {
   return node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
 }
 
+// Parses a whole document; its top level must be a mapping.
+inline YAML::Node load_document(const std::string& yaml_text, const std::string& file_label) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(
+        file_label, e.mark.line + 1,
+        "YAML syntax error at column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+  if (!root.IsMap()) throw InputError(file_label, 1, "expected a mapping at the top level");
+  return root;
+}
+
 struct FieldReader {
   std::string file;
 

@@ -65,6 +65,16 @@ class TssSolver {
  private:
   using Dynamics = sim::CountedDynamics<Model>;
 
+  AttitudeFilter make_filter(const core::State& x0) const {
+    AttitudeFilter filter(options_.attitude_filter_frequency_rad_s,
+                          options_.attitude_filter_damping, options_.attitude_filter_lead);
+    filter.reset(core::euler(x0));
+    return filter;
+  }
+  static core::Vector3<double> fast_part(const core::Control& u) {
+    return {u(core::kDeltaA), u(core::kDeltaB), u(core::kDeltaP)};
+  }
+
   // Drift-corrected scheme. The slow problem runs one interval ahead: while interval i is
   // flown from the simulated state x(t_i), interval i+1 is solved from the slow states
   // predicted at t_{i+1} from x(t_i) under z_i. That makes the C1 cubic through the interval
@@ -75,11 +85,9 @@ class TssSolver {
     Dynamics slow_f(model_), fast_f(model_);
     SlowProblem<Model> slow(slow_f, options_, constraint_, u0);
     FastProblem<Model> fast(fast_f, options_);
-    AttitudeFilter filter(options_.attitude_filter_frequency_rad_s,
-                          options_.attitude_filter_damping, options_.attitude_filter_lead);
-    filter.reset(core::euler(x0));
+    AttitudeFilter filter = make_filter(x0);
     core::State x = x0;
-    core::Vector3<double> u_fast(u0(core::kDeltaA), u0(core::kDeltaB), u0(core::kDeltaP));
+    core::Vector3<double> u_fast = fast_part(u0);
     const double dt = options_.slow_step_s;
 
     auto solve_interval = [&](int i, const SlowStart& start, const SlowControl& guess,
@@ -168,11 +176,9 @@ class TssSolver {
     // 2. The fast problem along the slow solution: slow states from the ideal trajectory.
     c0 = detail::cpu_now();
     FastProblem<Model> fast(fast_f, options_);
-    AttitudeFilter filter(options_.attitude_filter_frequency_rad_s,
-                          options_.attitude_filter_damping, options_.attitude_filter_lead);
-    filter.reset(core::euler(x0));
+    AttitudeFilter filter = make_filter(x0);
     core::State x = x0;
-    core::Vector3<double> u_fast(u0(core::kDeltaA), u0(core::kDeltaB), u0(core::kDeltaP));
+    core::Vector3<double> u_fast = fast_part(u0);
     for (int i = 0; i < solved; ++i) {
       if (!fly_fast_intervals(fast, filter, i * dt, x, u_fast, result, /*slow_from_ideal=*/true)) {
         result.end_time_s = result.failure_time_s;
