@@ -3,10 +3,11 @@
 // controls u_F = (delta_A, delta_B, delta_P), constant over delta_t, such that the attitude
 // at the end meets the filtered command. Newton's method with a forward-difference Jacobian
 // from short RK4 integrations of the model (step delta_eta), warm-started from the previous
-// sub-interval; the Jacobian is computed once per sub-interval and reused (chord method).
+// sub-interval; the Jacobian is computed once per sub-interval and reused (inverse/newton.hpp).
 // Fixed-size types only: no heap allocation.
 #include "tss/core/solver_status.hpp"
 #include "tss/inverse/command_spline.hpp"
+#include "tss/inverse/newton.hpp"
 #include "tss/inverse/options.hpp"
 #include "tss/model/model_concept.hpp"
 #include "tss/sim/counted_dynamics.hpp"
@@ -50,38 +51,23 @@ class FastProblem {
                    const core::Vector3<double>& target_rate,
                    const core::Vector3<double>& fast_guess) {
     FastResult result;
-    core::Vector3<double> u = fast_guess;
-    core::State x_end = integrate(x0, t0, commands, u);
-    core::Vector3<double> r = residual(x_end, target_attitude, target_rate);
-    Eigen::PartialPivLU<core::Matrix3<double>> lu;
-    for (result.iterations = 0; result.iterations < options_.max_newton_iterations;
-         ++result.iterations) {
-      if (!r.allFinite()) {
-        result.status = core::SolverStatus::kNonFinite;
-        break;
-      }
-      if (r.lpNorm<Eigen::Infinity>() < options_.attitude_tolerance_rad) {
-        result.status = core::SolverStatus::kConverged;
-        break;
-      }
-      if (result.iterations == 0) {
-        core::Matrix3<double> J;
-        constexpr double h = 1e-6;
-        for (int j = 0; j < 3; ++j) {
-          core::Vector3<double> up = u;
-          up(j) += h;
-          J.col(j) =
-              (residual(integrate(x0, t0, commands, up), target_attitude, target_rate) - r) / h;
-        }
-        lu.compute(J);
-      }
-      u -= lu.solve(r);
-      x_end = integrate(x0, t0, commands, u);
-      r = residual(x_end, target_attitude, target_rate);
-    }
+    NewtonSettings settings;
+    settings.max_iterations = options_.max_newton_iterations;
+    settings.tolerance = options_.attitude_tolerance_rad;
+    core::State x_end;
+    const auto outcome = solve_newton<3>(
+        [&](const core::Vector3<double>& u, bool probe) {
+          const core::State x = integrate(x0, t0, commands, u);
+          if (!probe) x_end = x;
+          return residual(x, target_attitude, target_rate);
+        },
+        fast_guess, settings);
+    const core::Vector3<double>& u = outcome.x;
+    result.status = outcome.status;
+    result.iterations = outcome.iterations;
     result.fast_controls = u;
     result.end_state = x_end;
-    result.residual_rad = r.lpNorm<Eigen::Infinity>();
+    result.residual_rad = outcome.residual.template lpNorm<Eigen::Infinity>();
     core::Control full;
     full << u(0), u(1), commands.value(t0)(0), u(2);
     result.violated_control = f_.model().limits().first_violation(full, 1e-9);
