@@ -27,3 +27,5 @@ target_compile_definitions(test_cli PRIVATE TSS_INVERSE_EXE="$<TARGET_FILE:tss_i
                                             TSS_DATA="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(test_cli tss_inverse_app)
+tss_add_test(test_analysis)
+tss_add_test(test_lo_solver)

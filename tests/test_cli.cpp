@@ -135,7 +135,37 @@ TEST_P(PaperManeuver, PaperSchemeRunsToCompletion) {
   }
 }
 
+// The baselines run every shipped maneuver to completion or fail cleanly with exit 3.
+TEST_P(PaperManeuver, BaselinesCompleteOrFailCleanly) {
+  const std::string name = GetParam();
+  for (const char* method : {"lo", "integration"}) {
+    const CommandRun r =
+        run("'" + maneuver(name) + "' --method " + method + " --report report.json",
+            name + "_" + method);
+    ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 3) << method << ": " << r.output;
+    std::ifstream report_file(r.dir / "report.json");
+    const auto report = nlohmann::json::parse(report_file);
+    EXPECT_EQ(report["method"], method);
+    EXPECT_EQ(report["status"] == "ok", r.exit_code == 0) << r.output;
+    if (r.exit_code == 3) {
+      EXPECT_TRUE(report["failure_time_s"].is_number());
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Shipped, PaperManeuver, ::testing::ValuesIn(kPaperManeuvers));
+
+TEST(Cli, AnalyzePrintsPolesAndZeros) {
+  const CommandRun text = run("analyze bo105", "analyze");
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_NE(text.output.find("finite transmission zeros"), std::string::npos);
+  const CommandRun json = run("analyze '" + maneuver("side_step") + "' --json", "analyze_json");
+  ASSERT_EQ(json.exit_code, 0) << json.output;
+  const auto j = nlohmann::json::parse(json.output);
+  EXPECT_EQ(j["outputs"], "R_N, R_E, R_D, psi");  // hover: the heading output set
+  EXPECT_EQ(j["poles"].size(), 12u);
+  EXPECT_FALSE(j["transmission_zeros"].empty());
+}
 
 TEST(Cli, InvalidInputExitsTwoWithFileAndLine) {
   const CommandRun missing = run("/nonexistent/m.yaml", "missing");

@@ -83,9 +83,8 @@ TEST(TssSolver, ControlsReplayedFromTheInitialStateReproduceTheFlight) {
   const auto f = fly("lynx", trajectory::make_trajectory(trajectory::HurdleHop{}), test::sideslip(),
                      defaults());
   ASSERT_TRUE(f.result.ok());
-  const auto replay = sim::simulate(
-      *f.model, f.trim.state,
-      inverse::ComputedControls{&f.result.commands, &f.result.fast_controls}, 0.0, 30.0);
+  const auto replay =
+      sim::simulate(*f.model, f.trim.state, inverse::computed_controls(f.result), 0.0, 30.0);
   double worst = 0.0;
   for (std::size_t k = 0; k < replay.state.size(); ++k) {
     worst = std::max(worst, (replay.state[k] - f.result.flown.state[k]).lpNorm<Eigen::Infinity>());

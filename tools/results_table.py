@@ -16,13 +16,40 @@ MANEUVERS = ["hurdle_hop", "slalom_sideslip", "slalom_heading", "side_step",
              "turn_left_40s", "turn_right_40s", "turn_left_20s", "turn_right_20s"]
 
 
-def run(yaml_text, stem, *args):
+def run(yaml_text, stem, *args, with_csv=False):
     with tempfile.TemporaryDirectory() as d:
         path = pathlib.Path(d) / f"{stem}.yaml"
         path.write_text(yaml_text)
         proc = subprocess.run([str(EXE), str(path), "--report", "r.json", "-o", "out.csv", "--quiet", *args],
                               cwd=d, capture_output=True, text=True)
-        return json.loads((pathlib.Path(d) / "r.json").read_text()), proc.returncode
+        report = json.loads((pathlib.Path(d) / "r.json").read_text())
+        if with_csv:
+            return report, proc.returncode, read_csv(pathlib.Path(d) / "out.csv")
+        return report, proc.returncode
+
+
+def read_csv(path):
+    lines = path.read_text().splitlines()
+    names = lines[0].split(",")
+    cols = {n: [] for n in names}
+    for line in lines[1:]:
+        for n, v in zip(names, line.split(",")):
+            cols[n].append(float(v))
+    return cols
+
+
+def oscillation(cols, name, t_from):
+    """Half peak-to-peak amplitude (deg) and mean period (s, from zero crossings about the
+    mean) of a CSV column after t_from; period '-' when it does not oscillate."""
+    v = [x for t, x in zip(cols["t"], cols[name]) if t >= t_from]
+    t = [t for t in cols["t"] if t >= t_from]
+    if len(v) < 4:
+        return float("nan"), "-"
+    mean = sum(v) / len(v)
+    crossings = [t[i] for i in range(1, len(v)) if (v[i - 1] - mean) * (v[i] - mean) < 0]
+    amp = (max(v) - min(v)) / 2
+    period = f"{2 * (crossings[-1] - crossings[0]) / (len(crossings) - 1):.2f}" if len(crossings) >= 3 else "-"
+    return amp, period
 
 
 def variant(name, solver_extra="", model=None):
@@ -84,6 +111,32 @@ def main():
                 cells.append(f"{r['max_position_error_m']:.2f}" + ("" if r["status"] == "ok" else
                              f" ({r['status']} at {r['failure_time_s']:.1f} s)"))
             print(f"| {heli} | {wn} | {cells[0]} | {cells[1]} |")
+    print("\n**Methods side by side (Bo-105): two-timescale vs local optimization (lo, delta_tau = 0.5 s) "
+          "vs integration (outputs at the end of each 1/16 s step)**\n")
+    print("| maneuver | method | status | max error (m) | final error (m) | peak p/q/r (deg/s) | "
+          "sign changes (1/s) | CPU (ms) | derivative evaluations | after the maneuver: roll amplitude (deg) / period (s) | yaw amplitude (deg) / period (s) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    ends = {"hurdle_hop": 21.0, "slalom_sideslip": 35.0, "side_step": 11.0}
+    for m, t_end in ends.items():
+        for method in ["tss", "lo", "integration"]:
+            r, code, cols = run(variant(m), m, "--method", method, with_csv=True)
+            status = r["status"] if r["status"] == "ok" else f"{r['status']} at {r['failure_time_s']:.2f} s"
+            rates = "/".join(f"{v:.1f}" for v in r["peak_rates_deg_s"])
+            ra, rp = oscillation(cols, "phi_deg", t_end + 1.0)
+            ya, yp = oscillation(cols, "psi_deg", t_end + 1.0)
+            print(f"| {m} | {method} | {status} | {r['max_position_error_m']:.3f} | {r['final_position_error_m']:.3f} | "
+                  f"{rates} | {max(r['control_sign_changes_per_s']):.2f} | {r['cpu_seconds'] * 1e3:.1f} | "
+                  f"{r['rhs_evaluations']} | {ra:.4f} / {rp} | {ya:.4f} / {yp} |")
+    print("\n**LO look-ahead delta_tau (Bo-105)**\n")
+    print("| maneuver | delta_tau (s) | status | max error (m) | sign changes (1/s) | roll amplitude after (deg) / period (s) | CPU (ms) |")
+    print("|---|---|---|---|---|---|---|")
+    for m, t_end in ends.items():
+        for tau in [0.0625, 0.125, 0.25, 0.5, 1.0]:
+            r, code, cols = run(variant(m, f"lo_delay: {tau}"), m, "--method", "lo", with_csv=True)
+            status = r["status"] if r["status"] == "ok" else f"{r['status']} at {r['failure_time_s']:.2f} s"
+            ra, rp = oscillation(cols, "phi_deg", t_end + 1.0)
+            print(f"| {m} | {tau} | {status} | {r['max_position_error_m']:.3f} | "
+                  f"{max(r['control_sign_changes_per_s']):.2f} | {ra:.4f} / {rp} | {r['cpu_seconds'] * 1e3:.1f} |")
     print("\n**Fast-control forces in the slow problem (paper scheme, Bo-105; the paper's Fig. 10)**\n")
     print("| maneuver | u_F_bar forces | max error (m) | final error (m) | rates last 2 s (deg/s) |")
     print("|---|---|---|---|---|")

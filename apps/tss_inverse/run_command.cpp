@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "tss/inverse/initial_condition.hpp"
+#include "tss/inverse/lo_solver.hpp"
 #include "tss/inverse/metrics.hpp"
 #include "tss/inverse/tss_solver.hpp"
 #include "tss/io/input_error.hpp"
@@ -50,9 +51,13 @@ int run_command(int argc, char** argv) {
   if (method == "integration") m.method = io::Method::kIntegration;
   if (drift) m.tss.drift_correction = true;
   if (no_drift) m.tss.drift_correction = false;
-  if (m.method != io::Method::kTss) {
-    std::fprintf(stderr, "error: %s: method '%s' is not implemented in this version (only tss)\n",
-                 maneuver_path.c_str(), io::to_string(m.method));
+  inverse::LoOptions lo;
+  lo.step_s = m.tss.fast_step_s();
+  lo.integration_step_s = m.tss.integration_step_s;
+  lo.delay_s = m.method == io::Method::kIntegration ? lo.step_s : m.lo_delay_s;
+  lo.verification_integrator = m.tss.verification_integrator;
+  if (std::string why; m.method != io::Method::kTss && !lo.is_valid(&why)) {
+    std::fprintf(stderr, "error: %s:0: solver: %s\n", maneuver_path.c_str(), why.c_str());
     return kInvalidInput;
   }
   if (csv_path.empty()) csv_path = m.csv_path.empty() ? m.stem + ".csv" : m.csv_path;
@@ -75,8 +80,13 @@ int run_command(int argc, char** argv) {
     return kInverseFailed;
   }
   inverse::Constraint constraint = m.constraint;
-  inverse::TssSolver solver(model, *m.trajectory, constraint, m.tss);
-  const inverse::InverseResult result = solver.solve(trim.state, trim.control);
+  const inverse::InverseResult result = [&] {
+    if (m.method == io::Method::kTss) {
+      return inverse::TssSolver(model, *m.trajectory, constraint, m.tss)
+          .solve(trim.state, trim.control);
+    }
+    return inverse::LoSolver(model, *m.trajectory, constraint, lo).solve(trim.state, trim.control);
+  }();
   const inverse::RunMetrics metrics =
       inverse::compute_metrics(result, *m.trajectory, model.limits(), m.tss.fast_step_s());
   const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;

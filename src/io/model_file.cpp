@@ -106,6 +106,15 @@ model::Helicopter parse_model(const std::string& yaml_text, const std::string& f
   return heli;
 }
 
+bool is_model_file(const std::string& path) {
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    return root.IsMap() && root["flight_conditions"];
+  } catch (const YAML::Exception&) {
+    return false;  // the maneuver loader will report the problem
+  }
+}
+
 model::Helicopter load_model_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "cannot open model file");

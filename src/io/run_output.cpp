@@ -20,6 +20,8 @@ std::ofstream open_for_writing(const std::string& path) {
 }
 
 const char* scheme(const Maneuver& m) {
+  if (m.method == Method::kLo) return "look-ahead";
+  if (m.method == Method::kIntegration) return "end of step";
   return m.tss.drift_correction ? "drift-corrected" : "paper";
 }
 
@@ -49,7 +51,9 @@ void write_csv(const std::string& path, const RunDescription& run) {
     const Vector3<double> v_B = model::velocity_B(x);
     const double V = velocity_I(x).norm();
     const double beta = V > 1e-6 ? std::asin(std::clamp(v_B(1) / V, -1.0, 1.0)) : 0.0;
-    const inverse::SlowControl cmd = r.commands.value(t);
+    const inverse::SlowControl cmd = r.controls_piecewise_constant
+                                         ? inverse::SlowControl::Constant(NAN)  // no commands in LO
+                                         : r.commands.value(t);
     const auto slow_index = std::min(static_cast<std::size_t>(t / run.maneuver->tss.slow_step_s),
                                      r.slow.empty() ? 0 : r.slow.size() - 1);
     const Vector3<double> bar =

@@ -42,7 +42,7 @@ inline RunMetrics compute_metrics(const InverseResult& run,
   }
   m.final_position_error_m = (core::position_I(f.state.back()) - desired.at(t_end).position).norm();
 
-  const ComputedControls u{&run.commands, &run.fast_controls};
+  const ComputedControls u = computed_controls(run);
   const int n = static_cast<int>(std::floor(t_end / fast_step_s + 1e-9));
   for (int i = 0; i < core::kControlSize; ++i) {
     const double threshold = 1e-4 * (limits.max(i) - limits.min(i));

@@ -11,8 +11,8 @@ namespace tss::inverse {
 
 struct NewtonSettings {
   int max_iterations = 10;
-  double tolerance = 1e-9;                 // infinity norm of the residual
-  double finite_difference_step = 1e-6;    // on the unknowns
+  double tolerance = 1e-9;               // infinity norm of the residual
+  double finite_difference_step = 1e-6;  // on the unknowns
 };
 
 template <int N>

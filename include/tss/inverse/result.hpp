@@ -47,7 +47,10 @@ struct InverseResult {
   std::vector<SlowRecord> slow;
   CommandSpline commands;                       // C1 delta_C and attitude commands
   sim::PiecewiseConstantControl fast_controls;  // (delta_A, delta_B, ., delta_P) per delta_t
-  sim::Trajectory flown;                        // verifying forward simulation
+  // LO and integration: all four controls are piecewise constant in fast_controls and there
+  // are no attitude commands.
+  bool controls_piecewise_constant = false;
+  sim::Trajectory flown;  // verifying forward simulation
   InverseStats stats;
 
   bool ok() const { return status == core::SolverStatus::kConverged; }
@@ -58,11 +61,16 @@ struct InverseResult {
 struct ComputedControls {
   const CommandSpline* commands;
   const sim::PiecewiseConstantControl* fast;
+  bool piecewise_constant = false;
   core::Control operator()(double t) const {
     core::Control u = (*fast)(t);
-    u(core::kDeltaC) = commands->value(t)(0);
+    if (!piecewise_constant) u(core::kDeltaC) = commands->value(t)(0);
     return u;
   }
 };
+
+inline ComputedControls computed_controls(const InverseResult& r) {
+  return {&r.commands, &r.fast_controls, r.controls_piecewise_constant};
+}
 
 }  // namespace tss::inverse

@@ -261,8 +261,7 @@ class TssSolver {
     sim_options.step_s = options_.integration_step_s;
     sim_options.integrator = options_.verification_integrator;
     result.flown =
-        sim::simulate(model_, x0, ComputedControls{&result.commands, &result.fast_controls}, 0.0,
-                      result.end_time_s, sim_options);
+        sim::simulate(model_, x0, computed_controls(result), 0.0, result.end_time_s, sim_options);
     result.stats.verification.cpu_seconds = detail::cpu_now() - c0;
     result.stats.verification.rhs_evaluations = result.flown.rhs_evaluations;
   }

@@ -11,6 +11,9 @@ namespace tss::io {
 model::Helicopter load_model_file(const std::string& path);
 model::Helicopter parse_model(const std::string& yaml_text, const std::string& file_label);
 
+// True when the file is a model file (it has flight_conditions), not a maneuver.
+bool is_model_file(const std::string& path);
+
 // Shipped models by name ("bo105", "lynx", "puma").
 std::vector<std::string> builtin_model_names();
 model::Helicopter load_builtin_model(const std::string& name);

@@ -1,0 +1,147 @@
+#pragma once
+// The single-timescale baselines of the paper's comparison, on the full 12-state model:
+//  - local optimization (LO, the paper's ref. 18): all four controls constant over
+//    delta_t = 1/16 s, chosen so that the outputs (R_N, R_E, R_D, beta or psi) meet the
+//    desired ones a look-ahead delta_tau = 0.5 s later with the controls held over it;
+//  - the classic integration method (Hess et al., Thomson and Bradley): the same with the
+//    outputs matched at the end of the step (delta_tau = delta_t).
+// Each step is a square 4x4 system solved by the shared Newton solver (inverse/newton.hpp)
+// with the same forward differences, tolerances and RK4 as the two-timescale method; a step
+// whose solution leaves the control limits is reported as saturation, not clamped.
+#include <cmath>
+#include <ctime>
+#include <string>
+
+#include "tss/inverse/newton.hpp"
+#include "tss/inverse/options.hpp"
+#include "tss/inverse/result.hpp"
+#include "tss/model/model_concept.hpp"
+#include "tss/model/rigid_body.hpp"
+#include "tss/sim/counted_dynamics.hpp"
+#include "tss/sim/rk4.hpp"
+#include "tss/trajectory/desired_trajectory.hpp"
+
+namespace tss::inverse {
+
+struct LoOptions {
+  double step_s = 1.0 / 16.0;              // delta_t
+  double integration_step_s = 1.0 / 32.0;  // delta_eta
+  double delay_s = 0.5;                    // delta_tau; equal to step_s: integration method
+  double position_tolerance_m = 1e-6;      // Newton stop on the output residual (m, rad)
+  int max_newton_iterations = 20;
+  sim::Integrator verification_integrator = sim::Integrator::kRk4;
+
+  bool is_valid(std::string* why) const {
+    auto fail = [&](const std::string& m) {
+      if (why) *why = m;
+      return false;
+    };
+    const double steps = step_s / integration_step_s, look = delay_s / integration_step_s;
+    if (!(step_s > 0.0) || std::abs(steps - std::round(steps)) > 1e-9)
+      return fail("integration_step must divide the LO step");
+    if (!(delay_s >= step_s) || std::abs(look - std::round(look)) > 1e-9)
+      return fail("lo_delay must be a multiple of integration_step, at least one step");
+    return true;
+  }
+};
+
+template <model::RotorcraftModel Model>
+class LoSolver {
+ public:
+  LoSolver(const Model& model, const trajectory::DesiredTrajectory& desired,
+           const Constraint& constraint, const LoOptions& options)
+      : model_(model), desired_(desired), constraint_(constraint), options_(options) {}
+
+  InverseResult solve(const core::State& x0, const core::Control& u0) {
+    InverseResult result;
+    result.controls_piecewise_constant = true;
+    const SlowControl z0(u0(core::kDeltaC), x0(core::kPhi), x0(core::kTheta), x0(core::kPsi));
+    result.commands = CommandSpline(0.0, options_.step_s, z0);  // no attitude commands in LO
+    sim::CountedDynamics<Model> f(model_);
+    const int steps = static_cast<int>(std::floor(desired_.duration_s() / options_.step_s + 1e-9));
+    const int look_ahead =
+        static_cast<int>(std::lround(options_.delay_s / options_.integration_step_s));
+    const int per_step =
+        static_cast<int>(std::lround(options_.step_s / options_.integration_step_s));
+    const double h = options_.integration_step_s;
+    NewtonSettings settings;
+    settings.max_iterations = options_.max_newton_iterations;
+    settings.tolerance = options_.position_tolerance_m;
+
+    const double c0 = static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+    core::State x = x0;
+    core::Control u = u0;
+    for (int k = 0; k < steps; ++k) {
+      const double t = k * options_.step_s;
+      const auto des = desired_.at(t + options_.delay_s);
+      const auto outcome = solve_newton<4>(
+          [&](const core::Control& uk, bool) {
+            return output_error(sim::rk4_steps(f, x, uk, h, look_ahead), des.position);
+          },
+          u, settings);
+      result.stats.newton_iterations += outcome.iterations;
+      const int violated = model_.limits().first_violation(outcome.x, 1e-9);
+      if (outcome.status != core::SolverStatus::kConverged || violated >= 0) {
+        result.status = outcome.status != core::SolverStatus::kConverged
+                            ? outcome.status
+                            : core::SolverStatus::kSaturated;
+        result.failure_time_s = t;
+        result.end_time_s = t;
+        if (result.status == core::SolverStatus::kSaturated) {
+          result.failed_control = violated;
+          result.message = "control " + std::string(core::kControlNames[violated]) +
+                           " saturates at t = " + std::to_string(t) + " s: needs " +
+                           std::to_string(outcome.x(violated)) + ", limits [" +
+                           std::to_string(model_.limits().min(violated)) + ", " +
+                           std::to_string(model_.limits().max(violated)) + "]";
+        } else {
+          result.message = "no convergence at t = " + std::to_string(t) + " s: output residual " +
+                           std::to_string(outcome.residual.template lpNorm<Eigen::Infinity>()) +
+                           " after " + std::to_string(outcome.iterations) + " Newton iterations";
+        }
+        break;
+      }
+      u = outcome.x;
+      result.fast_controls.push_back(t, u);
+      x = sim::rk4_steps(f, x, u, h, per_step);
+      result.end_time_s = t + options_.step_s;
+    }
+    result.stats.slow.cpu_seconds = static_cast<double>(std::clock()) / CLOCKS_PER_SEC - c0;
+    result.stats.slow.rhs_evaluations = f.evaluations();
+    verify(x0, result);
+    return result;
+  }
+
+ private:
+  Eigen::Matrix<double, 4, 1> output_error(const core::State& x,
+                                           const core::Vector3<double>& R_des) const {
+    Eigen::Matrix<double, 4, 1> e;
+    e.head<3>() = core::position_I(x) - R_des;
+    if (constraint_.kind == ExtraCondition::kHeading) {
+      e(3) = x(core::kPsi) - constraint_.value_rad;
+    } else {
+      const double V = core::velocity_I(x).norm();
+      e(3) = (V > 1e-6 ? std::asin(std::clamp(model::velocity_B(x)(1) / V, -1.0, 1.0)) : 0.0) -
+             constraint_.value_rad;
+    }
+    return e;
+  }
+
+  void verify(const core::State& x0, InverseResult& result) {
+    const double c0 = static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+    sim::SimulationOptions sim_options;
+    sim_options.step_s = options_.integration_step_s;
+    sim_options.integrator = options_.verification_integrator;
+    result.flown =
+        sim::simulate(model_, x0, result.fast_controls, 0.0, result.end_time_s, sim_options);
+    result.stats.verification.cpu_seconds = static_cast<double>(std::clock()) / CLOCKS_PER_SEC - c0;
+    result.stats.verification.rhs_evaluations = result.flown.rhs_evaluations;
+  }
+
+  const Model& model_;
+  const trajectory::DesiredTrajectory& desired_;
+  Constraint constraint_;
+  LoOptions options_;
+};
+
+}  // namespace tss::inverse
