@@ -1,31 +1,32 @@
 include(GoogleTest)
 
-# One test executable per module: tss_add_test(NAME) builds tests/NAME.cpp.
-function(tss_add_test name)
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE tss_inverse::tss_inverse GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  tss_set_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "TSS_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
-endfunction()
+# One test file per module, linked into one executable (one link step per build, which
+# keeps CI's two full builds short).
+set(TSS_TEST_SOURCES
+  test_rotation.cpp
+  test_rigid_body.cpp
+  test_helisim_tables.cpp
+  test_trim.cpp
+  test_linearize.cpp
+  test_forward_simulation.cpp
+  test_allocation.cpp
+  test_model_file.cpp
+  test_trajectory.cpp
+  test_frenet.cpp
+  test_tss_solver.cpp
+  test_maneuver_file.cpp
+  test_analysis.cpp
+  test_lo_solver.cpp
+  test_cli.cpp)
 
-tss_add_test(test_rotation)
-tss_add_test(test_rigid_body)
-tss_add_test(test_helisim_tables)
-tss_add_test(test_trim)
-tss_add_test(test_linearize)
-tss_add_test(test_forward_simulation)
-tss_add_test(test_allocation)
-tss_add_test(test_model_file)
-tss_add_test(test_trajectory)
-tss_add_test(test_frenet)
-tss_add_test(test_tss_solver)
-tss_add_test(test_maneuver_file)
-tss_add_test(test_cli)
-target_compile_definitions(test_cli PRIVATE TSS_INVERSE_EXE="$<TARGET_FILE:tss_inverse_app>"
-                                            TSS_DATA="${PROJECT_SOURCE_DIR}/data")
-target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
-add_dependencies(test_cli tss_inverse_app)
-tss_add_test(test_analysis)
-tss_add_test(test_lo_solver)
+add_executable(tss_tests ${TSS_TEST_SOURCES})
+target_link_libraries(tss_tests PRIVATE tss_inverse::tss_inverse GTest::gtest_main
+                                        nlohmann_json::nlohmann_json)
+target_include_directories(tss_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+tss_set_warnings(tss_tests)
+# End-to-end tests run the command itself.
+set_source_files_properties(test_cli.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TSS_INVERSE_EXE=\"$<TARGET_FILE:tss_inverse_app>\";TSS_DATA=\"${PROJECT_SOURCE_DIR}/data\"")
+add_dependencies(tss_tests tss_inverse_app)
+gtest_discover_tests(tss_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "TSS_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
