@@ -1,0 +1,114 @@
+// Inverse methods on the paper's maneuvers (Bo-105). Model, trajectory and trim are built in
+// set-up; only the solve (with its verifying simulation) is timed.
+#include <benchmark/benchmark.h>
+
+#include <map>
+
+#include "tss/inverse/initial_condition.hpp"
+#include "tss/inverse/lo_solver.hpp"
+#include "tss/inverse/tss_solver.hpp"
+#include "tss/io/model_file.hpp"
+#include "tss/trajectory/maneuvers.hpp"
+
+using namespace tss;
+
+namespace {
+
+struct Case {
+  model::LinearAeroModel model;
+  trajectory::DesiredTrajectoryPtr desired;
+  inverse::Constraint constraint;
+  model::TrimResult trim;
+};
+
+Case make_case(trajectory::DesiredTrajectoryPtr desired, inverse::Constraint constraint) {
+  static const model::Helicopter bo105 = io::load_builtin_model("bo105");
+  const double V0 = desired->at(0.0).velocity.norm();
+  Case c{model::make_model(bo105, V0 > 1.0 ? 30.87 : 0.0), std::move(desired), constraint, {}};
+  c.trim = inverse::initial_trim(c.model, *c.desired);
+  return c;
+}
+
+const Case& hurdle_hop(int stretch = 1) {
+  static std::map<int, Case> cases;
+  if (!cases.count(stretch)) {
+    trajectory::HurdleHop hop;  // same shape, `stretch` times slower and longer
+    hop.hop_duration_s *= stretch;
+    hop.start_s *= stretch;
+    hop.duration_s *= stretch;
+    cases.emplace(stretch, make_case(trajectory::make_trajectory(hop), {inverse::ExtraCondition::kSideslip, 0.0}));
+  }
+  return cases.at(stretch);
+}
+
+const Case& side_step() {
+  static const Case c = make_case(trajectory::make_trajectory(trajectory::SideStep{}),
+                                  {inverse::ExtraCondition::kHeading, 0.0});
+  return c;
+}
+
+void report(benchmark::State& state, const inverse::InverseResult& r, double duration_s) {
+  state.counters["rhs_evaluations"] = static_cast<double>(r.stats.rhs_total());
+  state.counters["forward_sims"] = static_cast<double>(r.stats.rhs_total()) / (4.0 * 32.0 * duration_s);
+  state.counters["ok"] = r.ok() ? 1.0 : 0.0;
+}
+
+void run_tss(benchmark::State& state, const Case& c, inverse::TssOptions options) {
+  inverse::InverseResult r;
+  for (auto _ : state) {
+    r = inverse::TssSolver(c.model, *c.desired, c.constraint, options).solve(c.trim.state, c.trim.control);
+    benchmark::DoNotOptimize(r.flown.state.back());
+  }
+  report(state, r, c.desired->duration_s());
+}
+
+void run_lo(benchmark::State& state, const Case& c, double delay_s) {
+  inverse::LoOptions options;
+  options.delay_s = delay_s;
+  inverse::InverseResult r;
+  for (auto _ : state) {
+    r = inverse::LoSolver(c.model, *c.desired, c.constraint, options).solve(c.trim.state, c.trim.control);
+    benchmark::DoNotOptimize(r.flown.state.back());
+  }
+  report(state, r, c.desired->duration_s());
+}
+
+inverse::TssOptions paper() {
+  inverse::TssOptions o;
+  o.drift_correction = false;
+  return o;
+}
+
+inverse::TssOptions slow_step(double dt, int n) {
+  inverse::TssOptions o;
+  o.slow_step_s = dt;
+  o.fast_intervals = n;  // keeps delta_t = 1/16 s
+  return o;
+}
+
+}  // namespace
+
+static void BM_TssDrift_HurdleHop(benchmark::State& s) { run_tss(s, hurdle_hop(), {}); }
+static void BM_TssPaper_HurdleHop(benchmark::State& s) { run_tss(s, hurdle_hop(), paper()); }
+static void BM_Lo_HurdleHop(benchmark::State& s) { run_lo(s, hurdle_hop(), 0.5); }
+static void BM_TssDrift_SideStep(benchmark::State& s) { run_tss(s, side_step(), {}); }
+static void BM_TssPaper_SideStep(benchmark::State& s) { run_tss(s, side_step(), paper()); }
+static void BM_Lo_SideStep(benchmark::State& s) { run_lo(s, side_step(), 0.5); }
+static void BM_Integration_SideStep(benchmark::State& s) { run_lo(s, side_step(), 1.0 / 16.0); }
+// Delta_t = 0.125 s stands in for the paper's 0.12 s: delta_t must stay a multiple of delta_eta.
+static void BM_TssDrift_HurdleHop_SlowStep0125(benchmark::State& s) { run_tss(s, hurdle_hop(), slow_step(0.125, 2)); }
+static void BM_TssDrift_HurdleHop_SlowStep0500(benchmark::State& s) { run_tss(s, hurdle_hop(), slow_step(0.5, 8)); }
+static void BM_TssDrift_HurdleHop_Stretch2(benchmark::State& s) { run_tss(s, hurdle_hop(2), {}); }
+static void BM_TssDrift_HurdleHop_Stretch4(benchmark::State& s) { run_tss(s, hurdle_hop(4), {}); }
+
+BENCHMARK(BM_TssDrift_HurdleHop)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TssPaper_HurdleHop)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Lo_HurdleHop)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TssDrift_SideStep)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TssPaper_SideStep)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Lo_SideStep)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Integration_SideStep)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TssDrift_HurdleHop_SlowStep0125)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TssDrift_HurdleHop_SlowStep0500)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TssDrift_HurdleHop_Stretch2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TssDrift_HurdleHop_Stretch4)->Unit(benchmark::kMillisecond);
