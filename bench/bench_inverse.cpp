@@ -36,7 +36,8 @@ const Case& hurdle_hop(int stretch = 1) {
     hop.hop_duration_s *= stretch;
     hop.start_s *= stretch;
     hop.duration_s *= stretch;
-    cases.emplace(stretch, make_case(trajectory::make_trajectory(hop), {inverse::ExtraCondition::kSideslip, 0.0}));
+    cases.emplace(stretch, make_case(trajectory::make_trajectory(hop),
+                                     {inverse::ExtraCondition::kSideslip, 0.0}));
   }
   return cases.at(stretch);
 }
@@ -49,14 +50,16 @@ const Case& side_step() {
 
 void report(benchmark::State& state, const inverse::InverseResult& r, double duration_s) {
   state.counters["rhs_evaluations"] = static_cast<double>(r.stats.rhs_total());
-  state.counters["forward_sims"] = static_cast<double>(r.stats.rhs_total()) / (4.0 * 32.0 * duration_s);
+  state.counters["forward_sims"] =
+      static_cast<double>(r.stats.rhs_total()) / (4.0 * 32.0 * duration_s);
   state.counters["ok"] = r.ok() ? 1.0 : 0.0;
 }
 
 void run_tss(benchmark::State& state, const Case& c, inverse::TssOptions options) {
   inverse::InverseResult r;
   for (auto _ : state) {
-    r = inverse::TssSolver(c.model, *c.desired, c.constraint, options).solve(c.trim.state, c.trim.control);
+    r = inverse::TssSolver(c.model, *c.desired, c.constraint, options)
+            .solve(c.trim.state, c.trim.control);
     benchmark::DoNotOptimize(r.flown.state.back());
   }
   report(state, r, c.desired->duration_s());
@@ -67,7 +70,8 @@ void run_lo(benchmark::State& state, const Case& c, double delay_s) {
   options.delay_s = delay_s;
   inverse::InverseResult r;
   for (auto _ : state) {
-    r = inverse::LoSolver(c.model, *c.desired, c.constraint, options).solve(c.trim.state, c.trim.control);
+    r = inverse::LoSolver(c.model, *c.desired, c.constraint, options)
+            .solve(c.trim.state, c.trim.control);
     benchmark::DoNotOptimize(r.flown.state.back());
   }
   report(state, r, c.desired->duration_s());
@@ -96,8 +100,12 @@ static void BM_TssPaper_SideStep(benchmark::State& s) { run_tss(s, side_step(), 
 static void BM_Lo_SideStep(benchmark::State& s) { run_lo(s, side_step(), 0.5); }
 static void BM_Integration_SideStep(benchmark::State& s) { run_lo(s, side_step(), 1.0 / 16.0); }
 // Delta_t = 0.125 s stands in for the paper's 0.12 s: delta_t must stay a multiple of delta_eta.
-static void BM_TssDrift_HurdleHop_SlowStep0125(benchmark::State& s) { run_tss(s, hurdle_hop(), slow_step(0.125, 2)); }
-static void BM_TssDrift_HurdleHop_SlowStep0500(benchmark::State& s) { run_tss(s, hurdle_hop(), slow_step(0.5, 8)); }
+static void BM_TssDrift_HurdleHop_SlowStep0125(benchmark::State& s) {
+  run_tss(s, hurdle_hop(), slow_step(0.125, 2));
+}
+static void BM_TssDrift_HurdleHop_SlowStep0500(benchmark::State& s) {
+  run_tss(s, hurdle_hop(), slow_step(0.5, 8));
+}
 static void BM_TssDrift_HurdleHop_Stretch2(benchmark::State& s) { run_tss(s, hurdle_hop(2), {}); }
 static void BM_TssDrift_HurdleHop_Stretch4(benchmark::State& s) { run_tss(s, hurdle_hop(4), {}); }
 

@@ -83,6 +83,7 @@ TEST_P(PaperManeuver, DriftCorrectedTracksWithinOneMetreAndEndsSteady) {
   const CommandRun r = run("'" + maneuver(name) + "' --report report.json", name);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("tss (drift-corrected)"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find('\r'), std::string::npos) << "no progress bar on a pipe";
   const Csv csv = read_csv(r.dir / (name + ".csv"));
   ASSERT_GT(csv.rows(), 300u);
   double worst = 0.0;

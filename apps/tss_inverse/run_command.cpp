@@ -1,9 +1,13 @@
 #include "run_command.hpp"
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <string>
 
 #include "tss/inverse/initial_condition.hpp"
 #include "tss/inverse/lo_solver.hpp"
@@ -17,7 +21,37 @@ namespace tss::app {
 
 namespace {
 enum ExitCode { kOk = 0, kUsage = 1, kInvalidInput = 2, kInverseFailed = 3 };
-}
+
+// A progress bar on stderr for runs longer than a second, on a terminal only.
+class ProgressBar {
+ public:
+  explicit ProgressBar(bool enabled)
+      : enabled_(enabled), start_(std::chrono::steady_clock::now()) {}
+  inverse::ProgressCallback callback() {
+    if (!enabled_) return {};
+    return [this](double t, double total) {
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+      if (elapsed < 1.0 || (elapsed - last_drawn_s_ < 0.1 && t < total)) return;
+      last_drawn_s_ = elapsed;
+      const int width = 30, done = static_cast<int>(width * std::min(1.0, t / total));
+      std::fprintf(stderr, "\r[%s%s] t = %6.2f / %.2f s, %.1f s elapsed",
+                   std::string(done, '#').c_str(), std::string(width - done, ' ').c_str(), t, total,
+                   elapsed);
+      drawn_ = true;
+    };
+  }
+  void finish() {
+    if (drawn_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool enabled_;
+  bool drawn_ = false;
+  double last_drawn_s_ = 0.0;
+  std::chrono::steady_clock::time_point start_;
+};
+}  // namespace
 
 int run_command(int argc, char** argv) {
   CLI::App app{"Inverse simulation of a rotorcraft maneuver", "tss_inverse"};
@@ -80,13 +114,18 @@ int run_command(int argc, char** argv) {
     return kInverseFailed;
   }
   inverse::Constraint constraint = m.constraint;
+  ProgressBar progress(!quiet && isatty(STDERR_FILENO));
   const inverse::InverseResult result = [&] {
     if (m.method == io::Method::kTss) {
-      return inverse::TssSolver(model, *m.trajectory, constraint, m.tss)
-          .solve(trim.state, trim.control);
+      inverse::TssSolver solver(model, *m.trajectory, constraint, m.tss);
+      solver.set_progress(progress.callback());
+      return solver.solve(trim.state, trim.control);
     }
-    return inverse::LoSolver(model, *m.trajectory, constraint, lo).solve(trim.state, trim.control);
+    inverse::LoSolver solver(model, *m.trajectory, constraint, lo);
+    solver.set_progress(progress.callback());
+    return solver.solve(trim.state, trim.control);
   }();
+  progress.finish();
   const inverse::RunMetrics metrics =
       inverse::compute_metrics(result, *m.trajectory, model.limits(), m.tss.fast_step_s());
   const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;

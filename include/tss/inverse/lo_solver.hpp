@@ -52,6 +52,8 @@ class LoSolver {
            const Constraint& constraint, const LoOptions& options)
       : model_(model), desired_(desired), constraint_(constraint), options_(options) {}
 
+  void set_progress(ProgressCallback progress) { progress_ = std::move(progress); }
+
   InverseResult solve(const core::State& x0, const core::Control& u0) {
     InverseResult result;
     result.controls_piecewise_constant = true;
@@ -105,6 +107,7 @@ class LoSolver {
       result.fast_controls.push_back(t, u);
       x = sim::rk4_steps(f, x, u, h, per_step);
       result.end_time_s = t + options_.step_s;
+      if (progress_) progress_(result.end_time_s, desired_.duration_s());
     }
     result.stats.slow.cpu_seconds = static_cast<double>(std::clock()) / CLOCKS_PER_SEC - c0;
     result.stats.slow.rhs_evaluations = f.evaluations();
@@ -142,6 +145,7 @@ class LoSolver {
   const trajectory::DesiredTrajectory& desired_;
   Constraint constraint_;
   LoOptions options_;
+  ProgressCallback progress_;
 };
 
 }  // namespace tss::inverse

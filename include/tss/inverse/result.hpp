@@ -2,6 +2,7 @@
 // What an inverse simulation returns: status, the control histories, the verifying forward
 // simulation, and the cost split by phase.
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -55,6 +56,9 @@ struct InverseResult {
 
   bool ok() const { return status == core::SolverStatus::kConverged; }
 };
+
+// Called by the solvers as simulated time advances: (time done, total time), in s.
+using ProgressCallback = std::function<void(double, double)>;
 
 // The computed open-loop control history u(t): fast controls per delta_t, collective from
 // the C1 spline.

@@ -46,6 +46,8 @@ class TssSolver {
       : model_(model), desired_(desired), constraint_(constraint), options_(options) {}
 
   // x0, u0: the trimmed initial state and controls.
+  void set_progress(ProgressCallback progress) { progress_ = std::move(progress); }
+
   InverseResult solve(const core::State& x0, const core::Control& u0) {
     InverseResult result;
     const int intervals =
@@ -229,6 +231,7 @@ class TssSolver {
       result.fast_controls.push_back(tk, u);
       x = fr.end_state;
     }
+    if (progress_) progress_(t0 + options_.slow_step_s, desired_.duration_s());
     return true;
   }
 
@@ -270,6 +273,7 @@ class TssSolver {
   const trajectory::DesiredTrajectory& desired_;
   Constraint constraint_;
   TssOptions options_;
+  ProgressCallback progress_;
 };
 
 }  // namespace tss::inverse
