@@ -15,6 +15,7 @@
 #include "tss/inverse/newton.hpp"
 #include "tss/inverse/options.hpp"
 #include "tss/inverse/result.hpp"
+#include "tss/inverse/verification.hpp"
 #include "tss/model/model_concept.hpp"
 #include "tss/model/rigid_body.hpp"
 #include "tss/sim/counted_dynamics.hpp"
@@ -70,7 +71,7 @@ class LoSolver {
     settings.max_iterations = options_.max_newton_iterations;
     settings.tolerance = options_.position_tolerance_m;
 
-    const double c0 = static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+    const double c0 = cpu_seconds_now();
     core::State x = x0;
     core::Control u = u0;
     for (int k = 0; k < steps; ++k) {
@@ -109,9 +110,10 @@ class LoSolver {
       result.end_time_s = t + options_.step_s;
       if (progress_) progress_(result.end_time_s, desired_.duration_s());
     }
-    result.stats.slow.cpu_seconds = static_cast<double>(std::clock()) / CLOCKS_PER_SEC - c0;
+    result.stats.slow.cpu_seconds = cpu_seconds_now() - c0;
     result.stats.slow.rhs_evaluations = f.evaluations();
-    verify(x0, result);
+    inverse::verify(model_, x0, options_.integration_step_s, options_.verification_integrator,
+                    result);
     return result;
   }
 
@@ -128,17 +130,6 @@ class LoSolver {
              constraint_.value_rad;
     }
     return e;
-  }
-
-  void verify(const core::State& x0, InverseResult& result) {
-    const double c0 = static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
-    sim::SimulationOptions sim_options;
-    sim_options.step_s = options_.integration_step_s;
-    sim_options.integrator = options_.verification_integrator;
-    result.flown =
-        sim::simulate(model_, x0, result.fast_controls, 0.0, result.end_time_s, sim_options);
-    result.stats.verification.cpu_seconds = static_cast<double>(std::clock()) / CLOCKS_PER_SEC - c0;
-    result.stats.verification.rhs_evaluations = result.flown.rhs_evaluations;
   }
 
   const Model& model_;

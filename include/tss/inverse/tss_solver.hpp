@@ -14,13 +14,13 @@
 #include "tss/inverse/fast_problem.hpp"
 #include "tss/inverse/result.hpp"
 #include "tss/inverse/slow_problem.hpp"
+#include "tss/inverse/verification.hpp"
 #include "tss/trajectory/desired_trajectory.hpp"
 
 namespace tss::inverse {
 
 namespace detail {
 
-inline double cpu_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 // Error at tau of e_ddot + 2 w e_dot + w^2 e = 0 from (e0, e_dot0): (e0 + (e_dot0 + w e0) tau) e^-w
 // tau.
@@ -60,7 +60,8 @@ class TssSolver {
     } else {
       solve_paper_scheme(x0, u0, z0, intervals, result);
     }
-    verify(x0, result);
+    inverse::verify(model_, x0, options_.integration_step_s, options_.verification_integrator,
+                    result);
     return result;
   }
 
@@ -100,9 +101,9 @@ class TssSolver {
           des1.position + detail::critically_damped(start.position_I - des0.position,
                                                     start.velocity_I - des0.velocity,
                                                     options_.drift_bandwidth_rad_s, dt);
-      const double c0 = detail::cpu_now();
+      const double c0 = cpu_seconds_now();
       const SlowSolution sol = slow.solve(start, target, guess);
-      result.stats.slow.cpu_seconds += detail::cpu_now() - c0;
+      result.stats.slow.cpu_seconds += cpu_seconds_now() - c0;
       result.stats.slow_evaluations += sol.iterations;
       result.slow.push_back(
           {t0, sol.z, sol.fast_controls_bar, sol.position_residual_m, sol.iterations});
@@ -120,18 +121,18 @@ class TssSolver {
       const double t0 = i * dt;
       SlowControl z_next = z_now;
       if (i + 1 < intervals) {
-        double c0 = detail::cpu_now();
+        double c0 = cpu_seconds_now();
         const SlowStart predicted =
             slow.predict_end({core::position_I(x), core::velocity_I(x)}, z_now);
-        result.stats.slow.cpu_seconds += detail::cpu_now() - c0;
+        result.stats.slow.cpu_seconds += cpu_seconds_now() - c0;
         if (!solve_interval(i + 1, predicted, z_now, z_next)) break;
         result.commands.push_node(0.5 * (z_now + z_next), (z_next - z_now) / dt);
       } else {
         result.commands.push_node(z_now, SlowControl::Zero());
       }
-      const double c0 = detail::cpu_now();
+      const double c0 = cpu_seconds_now();
       const bool fast_ok = fly_fast_intervals(fast, filter, t0, x, u_fast, result);
-      result.stats.fast.cpu_seconds += detail::cpu_now() - c0;
+      result.stats.fast.cpu_seconds += cpu_seconds_now() - c0;
       result.end_time_s = fast_ok ? t0 + dt : result.failure_time_s;
       if (!fast_ok) break;
       z_now = z_next;
@@ -146,7 +147,7 @@ class TssSolver {
     SlowProblem<Model> slow(slow_f, options_, constraint_, u0);
     const double dt = options_.slow_step_s;
     // 1. The whole slow solution on the ideal trajectory.
-    double c0 = detail::cpu_now();
+    double c0 = cpu_seconds_now();
     SlowControl z_prev = z0;
     std::vector<SlowControl> solutions;
     solutions.reserve(intervals);
@@ -172,11 +173,11 @@ class TssSolver {
       result.commands.push_node(0.5 * (a + b),
                                 i < solved ? SlowControl((b - a) / dt) : SlowControl::Zero());
     }
-    result.stats.slow.cpu_seconds = detail::cpu_now() - c0;
+    result.stats.slow.cpu_seconds = cpu_seconds_now() - c0;
     result.end_time_s = solved * dt;
 
     // 2. The fast problem along the slow solution: slow states from the ideal trajectory.
-    c0 = detail::cpu_now();
+    c0 = cpu_seconds_now();
     FastProblem<Model> fast(fast_f, options_);
     AttitudeFilter filter = make_filter(x0);
     core::State x = x0;
@@ -187,7 +188,7 @@ class TssSolver {
         break;
       }
     }
-    result.stats.fast.cpu_seconds = detail::cpu_now() - c0;
+    result.stats.fast.cpu_seconds = cpu_seconds_now() - c0;
     result.stats.slow.rhs_evaluations = slow_f.evaluations();
     result.stats.fast.rhs_evaluations = fast_f.evaluations();
   }
@@ -256,17 +257,6 @@ class TssSolver {
                        (sol.message.empty() ? "" : " (" + sol.message + ")");
     }
     return false;
-  }
-
-  void verify(const core::State& x0, InverseResult& result) {
-    const double c0 = detail::cpu_now();
-    sim::SimulationOptions sim_options;
-    sim_options.step_s = options_.integration_step_s;
-    sim_options.integrator = options_.verification_integrator;
-    result.flown =
-        sim::simulate(model_, x0, computed_controls(result), 0.0, result.end_time_s, sim_options);
-    result.stats.verification.cpu_seconds = detail::cpu_now() - c0;
-    result.stats.verification.rhs_evaluations = result.flown.rhs_evaluations;
   }
 
   const Model& model_;
