@@ -25,6 +25,7 @@ add_library(tss_inverse
   src/io/builtin_models.cpp
   src/io/maneuver_file.cpp
   src/io/run_output.cpp
+  src/inverse/instantiations.cpp
   src/sim/cvode_integrator.cpp
   src/trajectory/expression_function.cpp)
 add_library(tss_inverse::tss_inverse ALIAS tss_inverse)

@@ -9,7 +9,6 @@ set(TSS_TEST_SOURCES
   test_trim.cpp
   test_linearize.cpp
   test_forward_simulation.cpp
-  test_allocation.cpp
   test_model_file.cpp
   test_trajectory.cpp
   test_frenet.cpp
@@ -24,9 +23,23 @@ target_link_libraries(tss_tests PRIVATE tss_inverse::tss_inverse GTest::gtest_ma
                                         nlohmann_json::nlohmann_json)
 target_include_directories(tss_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 tss_set_warnings(tss_tests)
+target_precompile_headers(tss_tests PRIVATE <gtest/gtest.h> <Eigen/Dense> <nlohmann/json.hpp>)
+# With the precompiled header GCC 12 reports false -Warray-bounds positives in test_cli's
+# std::string concatenations; it is cheap to compile on its own.
+set_source_files_properties(test_cli.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 # End-to-end tests run the command itself.
 set_source_files_properties(test_cli.cpp PROPERTIES COMPILE_DEFINITIONS
   "TSS_INVERSE_EXE=\"$<TARGET_FILE:tss_inverse_app>\";TSS_DATA=\"${PROJECT_SOURCE_DIR}/data\"")
 add_dependencies(tss_tests tss_inverse_app)
 gtest_discover_tests(tss_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "TSS_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+
+# The allocation checks replace the global operator new and switch on Eigen's run-time
+# malloc check, so they get an executable of their own that compiles the solvers itself.
+add_executable(tss_allocation_tests test_allocation.cpp)
+target_link_libraries(tss_allocation_tests PRIVATE tss_inverse::tss_inverse GTest::gtest_main)
+target_include_directories(tss_allocation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(tss_allocation_tests PRIVATE EIGEN_RUNTIME_NO_MALLOC TSS_NO_EXTERN_TEMPLATES)
+tss_set_warnings(tss_allocation_tests)
+gtest_discover_tests(tss_allocation_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "TSS_DATA_DIR=${PROJECT_SOURCE_DIR}/data")

@@ -1,6 +1,6 @@
 // The derivative function and one RK4 step allocate nothing: Eigen's runtime check and a
 // global allocation counter both stay silent inside the hot calls.
-#define EIGEN_RUNTIME_NO_MALLOC
+// EIGEN_RUNTIME_NO_MALLOC and TSS_NO_EXTERN_TEMPLATES are set for this executable (CMake).
 #include <gtest/gtest.h>
 
 #include <atomic>

@@ -9,6 +9,7 @@
 #include "tss/inverse/command_spline.hpp"
 #include "tss/inverse/newton.hpp"
 #include "tss/inverse/options.hpp"
+#include "tss/model/linear_aero_model.hpp"
 #include "tss/model/model_concept.hpp"
 #include "tss/sim/counted_dynamics.hpp"
 #include "tss/sim/rk4.hpp"
@@ -91,5 +92,10 @@ class FastProblem {
   sim::CountedDynamics<Model>& f_;
   const TssOptions& options_;
 };
+
+// Compiled once in src/inverse/instantiations.cpp (TSS_NO_EXTERN_TEMPLATES: compile here).
+#ifndef TSS_NO_EXTERN_TEMPLATES
+extern template class FastProblem<model::LinearAeroModel>;
+#endif
 
 }  // namespace tss::inverse

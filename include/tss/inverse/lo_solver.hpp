@@ -16,6 +16,7 @@
 #include "tss/inverse/options.hpp"
 #include "tss/inverse/result.hpp"
 #include "tss/inverse/verification.hpp"
+#include "tss/model/linear_aero_model.hpp"
 #include "tss/model/model_concept.hpp"
 #include "tss/model/rigid_body.hpp"
 #include "tss/sim/counted_dynamics.hpp"
@@ -138,5 +139,10 @@ class LoSolver {
   LoOptions options_;
   ProgressCallback progress_;
 };
+
+// Compiled once in src/inverse/instantiations.cpp (TSS_NO_EXTERN_TEMPLATES: compile here).
+#ifndef TSS_NO_EXTERN_TEMPLATES
+extern template class LoSolver<model::LinearAeroModel>;
+#endif
 
 }  // namespace tss::inverse

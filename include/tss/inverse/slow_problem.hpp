@@ -15,6 +15,7 @@
 #include "tss/core/solver_status.hpp"
 #include "tss/inverse/command_spline.hpp"
 #include "tss/inverse/options.hpp"
+#include "tss/model/linear_aero_model.hpp"
 #include "tss/model/model_concept.hpp"
 #include "tss/sim/counted_dynamics.hpp"
 #include "tss/trajectory/frenet.hpp"
@@ -342,5 +343,10 @@ class SlowProblem {
   Eigen::PartialPivLU<core::Matrix3<double>> fast_jacobian_lu_;
   int evaluations_ = 0;
 };
+
+// Compiled once in src/inverse/instantiations.cpp (TSS_NO_EXTERN_TEMPLATES: compile here).
+#ifndef TSS_NO_EXTERN_TEMPLATES
+extern template class SlowProblem<model::LinearAeroModel>;
+#endif
 
 }  // namespace tss::inverse

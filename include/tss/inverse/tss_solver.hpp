@@ -21,7 +21,6 @@ namespace tss::inverse {
 
 namespace detail {
 
-
 // Error at tau of e_ddot + 2 w e_dot + w^2 e = 0 from (e0, e_dot0): (e0 + (e_dot0 + w e0) tau) e^-w
 // tau.
 inline core::Vector3<double> critically_damped(const core::Vector3<double>& e0,
@@ -265,5 +264,10 @@ class TssSolver {
   TssOptions options_;
   ProgressCallback progress_;
 };
+
+// Compiled once in src/inverse/instantiations.cpp (TSS_NO_EXTERN_TEMPLATES: compile here).
+#ifndef TSS_NO_EXTERN_TEMPLATES
+extern template class TssSolver<model::LinearAeroModel>;
+#endif
 
 }  // namespace tss::inverse
