@@ -6,7 +6,6 @@
 
 #include "tss/analysis/linear_analysis.hpp"
 #include "tss/core/units.hpp"
-#include "tss/io/input_error.hpp"
 #include "tss/io/maneuver_file.hpp"
 #include "tss/io/model_file.hpp"
 
@@ -102,10 +101,7 @@ int analyze_command(int argc, char** argv) {
       print_modes("finite transmission zeros", a.zeros);
     }
     return a.trim.status == core::SolverStatus::kConverged ? 0 : 3;
-  } catch (const io::InputError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // io::InputError included: its what() is FILE:LINE: ...
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
   }

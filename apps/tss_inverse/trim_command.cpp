@@ -4,7 +4,6 @@
 #include <cstdio>
 
 #include "tss/core/units.hpp"
-#include "tss/io/input_error.hpp"
 #include "tss/io/model_file.hpp"
 #include "tss/model/linearize.hpp"
 #include "tss/model/trim.hpp"
@@ -63,10 +62,7 @@ int trim_command(int argc, char** argv) {
                 duration_s, static_cast<unsigned long long>(run.rhs_evaluations),
                 (core::position_I(run.state.back()) - expected).norm());
     return run.ok ? 0 : 3;
-  } catch (const io::InputError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // io::InputError included: its what() is FILE:LINE: ...
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
   }

@@ -48,9 +48,8 @@ void write_csv(const std::string& path, const RunDescription& run) {
     // The control applied at this sample (the last sample repeats the one before it).
     const Control& u = r.flown.control[k + 1 < r.flown.control.size() ? k : (k > 0 ? k - 1 : 0)];
     const auto des = run.maneuver->trajectory->at(t);
-    const Vector3<double> v_B = model::velocity_B(x);
     const double V = velocity_I(x).norm();
-    const double beta = V > 1e-6 ? std::asin(std::clamp(v_B(1) / V, -1.0, 1.0)) : 0.0;
+    const double beta = model::sideslip_rad(x);
     const inverse::SlowControl cmd = r.controls_piecewise_constant
                                          ? inverse::SlowControl::Constant(NAN)  // no commands in LO
                                          : r.commands.value(t);

@@ -49,9 +49,7 @@ inline Eigen::Matrix<double, 4, core::kStateSize> output_matrix(const core::Stat
     C(3, core::kPsi) = 1.0;
     return C;
   }
-  auto beta = [](const core::State& s) {
-    return std::asin(model::velocity_B(s)(1) / core::velocity_I(s).norm());
-  };
+  auto beta = [](const core::State& s) { return model::sideslip_rad(s); };
   for (int j = 0; j < core::kStateSize; ++j) {
     core::State xp = x, xm = x;
     xp(j) += 1e-6;

@@ -9,7 +9,6 @@
 // with the same forward differences, tolerances and RK4 as the two-timescale method; a step
 // whose solution leaves the control limits is reported as saturation, not clamped.
 #include <cmath>
-#include <ctime>
 #include <string>
 
 #include "tss/inverse/newton.hpp"
@@ -126,9 +125,7 @@ class LoSolver {
     if (constraint_.kind == ExtraCondition::kHeading) {
       e(3) = x(core::kPsi) - constraint_.value_rad;
     } else {
-      const double V = core::velocity_I(x).norm();
-      e(3) = (V > 1e-6 ? std::asin(std::clamp(model::velocity_B(x)(1) / V, -1.0, 1.0)) : 0.0) -
-             constraint_.value_rad;
+      e(3) = model::sideslip_rad(x) - constraint_.value_rad;
     }
     return e;
   }

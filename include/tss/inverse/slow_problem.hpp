@@ -289,7 +289,6 @@ class SlowProblem {
     auto* self = static_cast<SlowProblem*>(data);
     const SlowControl z = Eigen::Map<const SlowControl>(x);
     const Residuals r = self->residuals(z);
-    self->last_fast_ = r.fast_controls;
     const auto c = self->constraint_vector(r);
     for (unsigned i = 0; i < m; ++i) result[i] = c(i);
     if (grad) {
@@ -339,7 +338,6 @@ class SlowProblem {
   core::Vector3<double> target_;
   SlowControl guess_;
   core::Vector3<double> fast_guess_;
-  core::Vector3<double> last_fast_;
   Eigen::PartialPivLU<core::Matrix3<double>> fast_jacobian_lu_;
   int evaluations_ = 0;
 };

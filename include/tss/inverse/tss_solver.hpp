@@ -8,7 +8,6 @@
 //    problem, then the open-loop verifying simulation.
 // Both return open-loop control histories.
 #include <cmath>
-#include <ctime>
 
 #include "tss/inverse/attitude_filter.hpp"
 #include "tss/inverse/fast_problem.hpp"

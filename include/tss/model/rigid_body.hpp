@@ -1,5 +1,8 @@
 #pragma once
 // Nonlinear rigid-body equations of the paper, eqs. 1-4, for flat Earth and no wind.
+#include <algorithm>
+#include <cmath>
+
 #include "tss/core/rotation.hpp"
 #include "tss/core/state.hpp"
 #include "tss/model/mass_properties.hpp"
@@ -52,6 +55,15 @@ template <typename Scalar>
 core::Vector3<Scalar> velocity_B(const core::StateVector<Scalar>& x) {
   return core::dcm_IB(x(core::kPhi), x(core::kTheta), x(core::kPsi)).transpose() *
          core::velocity_I(x);
+}
+
+// Sideslip beta = asin(v / |V|), rad; 0 at rest, where it is undefined.
+template <typename Scalar>
+Scalar sideslip_rad(const core::StateVector<Scalar>& x) {
+  using std::asin;
+  const Scalar V = core::velocity_I(x).norm();
+  if (!(V > Scalar(1e-6))) return Scalar(0);
+  return asin(std::clamp(velocity_B(x)(1) / V, Scalar(-1), Scalar(1)));
 }
 
 }  // namespace tss::model
