@@ -91,8 +91,9 @@ TEST(LoSolver, NoPostManeuverOscillationOnTheBo105HurdleHop) {
   EXPECT_LT(attitude_amplitude_deg(tss.result.flown, 22.0), 0.01);
 }
 
-TEST(LoSolver, FastProblemSharesTheNewtonSolverWithLo) {
-  // Both count derivative evaluations through CountedDynamics; LO's cost is reported.
+TEST(LoSolver, CountsSolveAndVerificationEvaluations) {
+  // Solve: at least one 0.5 s look-ahead (16 RK4 steps) per 1/16 s step; verification: one
+  // 30 s RK4 flight, exactly 4 x 32 x 30 evaluations.
   const auto hop = trajectory::make_trajectory(trajectory::HurdleHop{});
   const auto f = fly_lo("bo105", *hop, test::sideslip(), 0.5);
   EXPECT_GT(f.result.stats.slow.rhs_evaluations,
