@@ -99,6 +99,18 @@ TEST_P(PaperManeuver, DriftCorrectedTracksWithinOneMetreAndEndsSteady) {
     EXPECT_GE(f, 0.0);
     EXPECT_LE(f, 1.0);
   }
+  // The slow-timescale fractions use the same affine map as the applied controls' fractions.
+  for (const std::string c : {"delta_A", "delta_B", "delta_P"}) {
+    const auto& u = csv[c];
+    const auto& f = csv[c + "_frac"];
+    std::size_t far = 0;
+    for (std::size_t k = 0; k < csv.rows(); ++k)
+      if (std::abs(u[k] - u[0]) > std::abs(u[far] - u[0])) far = k;
+    ASSERT_GT(std::abs(u[far] - u[0]), 1e-4) << c;
+    const double gain = (f[far] - f[0]) / (u[far] - u[0]), offset = f[0] - gain * u[0];
+    for (std::size_t k = 0; k < csv.rows(); k += 37)
+      EXPECT_NEAR(csv[c + "_bar_frac"][k], gain * csv[c + "_bar"][k] + offset, 1e-4) << c;
+  }
   const double t_end = csv["t"].back();
   std::size_t from = 0;
   while (csv["t"][from] < t_end - 2.0) ++from;

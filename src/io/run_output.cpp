@@ -31,6 +31,21 @@ std::string status_name(const inverse::InverseResult& r) {
 
 }  // namespace
 
+// One CSV row: values in column order, each with the digits its column needs.
+class CsvRow {
+ public:
+  CsvRow& add(double value, int digits = 6) {
+    char cell[48];
+    std::snprintf(cell, sizeof cell, "%s%.*f", text_.empty() ? "" : ",", digits, value);
+    text_ += cell;
+    return *this;
+  }
+  const std::string& text() const { return text_; }
+
+ private:
+  std::string text_;
+};
+
 void write_csv(const std::string& path, const RunDescription& run) {
   using namespace tss::core;
   std::ofstream out = open_for_writing(path);
@@ -39,17 +54,15 @@ void write_csv(const std::string& path, const RunDescription& run) {
   out << "t,R_N,R_E,R_D,R_N_des,R_E_des,R_D_des,V,beta_deg,phi_deg,theta_deg,psi_deg,"
          "p_deg_s,q_deg_s,r_deg_s,delta_A,delta_B,delta_C,delta_P,"
          "delta_A_frac,delta_B_frac,delta_C_frac,delta_P_frac,"
-         "phi_cmd_deg,theta_cmd_deg,psi_cmd_deg,delta_A_bar,delta_B_bar,delta_P_bar,position_error_"
-         "m\n";
-  char line[1024];
+         "phi_cmd_deg,theta_cmd_deg,psi_cmd_deg,delta_A_bar,delta_B_bar,delta_P_bar,"
+         "position_error_m,delta_A_bar_frac,delta_B_bar_frac,delta_P_bar_frac\n";
+  constexpr int kControlDigits = 8;
   for (std::size_t k = 0; k < r.flown.time_s.size(); ++k) {
     const double t = r.flown.time_s[k];
     const State& x = r.flown.state[k];
     // The control applied at this sample (the last sample repeats the one before it).
     const Control& u = r.flown.control[k + 1 < r.flown.control.size() ? k : (k > 0 ? k - 1 : 0)];
     const auto des = run.maneuver->trajectory->at(t);
-    const double V = velocity_I(x).norm();
-    const double beta = model::sideslip_rad(x);
     const inverse::SlowControl cmd = r.controls_piecewise_constant
                                          ? inverse::SlowControl::Constant(NAN)  // no commands in LO
                                          : r.commands.value(t);
@@ -57,18 +70,20 @@ void write_csv(const std::string& path, const RunDescription& run) {
                                      r.slow.empty() ? 0 : r.slow.size() - 1);
     const Vector3<double> bar =
         r.slow.empty() ? Vector3<double>::Constant(NAN) : r.slow[slow_index].fast_controls_bar;
-    std::snprintf(line, sizeof line,
-                  "%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,"
-                  "%.8f,%.8f,%.8f,%.8f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.8f,%.8f,%.8f,%.6f\n",
-                  t, x(kRN), x(kRE), x(kRD), des.position(0), des.position(1), des.position(2), V,
-                  rad_to_deg(beta), rad_to_deg(x(kPhi)), rad_to_deg(x(kTheta)), rad_to_deg(x(kPsi)),
-                  rad_to_deg(x(kP)), rad_to_deg(x(kQ)), rad_to_deg(x(kR)), u(kDeltaA), u(kDeltaB),
-                  u(kDeltaC), u(kDeltaP), lim.fraction(kDeltaA, u(kDeltaA)),
-                  lim.fraction(kDeltaB, u(kDeltaB)), lim.fraction(kDeltaC, u(kDeltaC)),
-                  lim.fraction(kDeltaP, u(kDeltaP)), rad_to_deg(cmd(1)), rad_to_deg(cmd(2)),
-                  rad_to_deg(cmd(3)), bar(0), bar(1), bar(2),
-                  (position_I(x) - des.position).norm());
-    out << line;
+    CsvRow row;
+    row.add(t).add(x(kRN)).add(x(kRE)).add(x(kRD));
+    row.add(des.position(0)).add(des.position(1)).add(des.position(2));
+    row.add(velocity_I(x).norm()).add(rad_to_deg(model::sideslip_rad(x)));
+    for (int i : {kPhi, kTheta, kPsi, kP, kQ, kR}) row.add(rad_to_deg(x(i)));
+    for (int c = 0; c < kControlSize; ++c) row.add(u(c), kControlDigits);
+    for (int c = 0; c < kControlSize; ++c) row.add(lim.fraction(c, u(c)));
+    for (int i = 1; i <= 3; ++i) row.add(rad_to_deg(cmd(i)));
+    for (int i = 0; i < 3; ++i) row.add(bar(i), kControlDigits);
+    row.add((position_I(x) - des.position).norm());
+    row.add(lim.fraction(kDeltaA, bar(0)))
+        .add(lim.fraction(kDeltaB, bar(1)))
+        .add(lim.fraction(kDeltaP, bar(2)));
+    out << row.text() << '\n';
   }
   if (!out) throw std::runtime_error("error while writing '" + path + "'");
 }

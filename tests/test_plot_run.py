@@ -1,0 +1,112 @@
+"""Tests of tools/plot_run.py on runs the command itself writes (run by CTest).
+
+The figures must show what the CSV holds: each checked line's data is compared with the CSV
+column it claims to draw, and malformed CSVs must fail with exit 2 and the file and line.
+"""
+import contextlib
+import io
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+import xml.etree.ElementTree as ElementTree
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "tools"))
+import plot_run  # noqa: E402
+
+EXE = os.environ["TSS_INVERSE_EXE"]
+HOP = os.path.join(HERE, "..", "data", "maneuvers", "hurdle_hop.yaml")
+
+
+def same(xs, ys):
+    return len(xs) == len(ys) and all(
+        (math.isnan(x) and math.isnan(y)) or abs(x - y) < 1e-9 for x, y in zip(xs, ys))
+
+
+class PlotRun(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = tempfile.mkdtemp(prefix="tss_plot_")
+        cls.tss_csv = os.path.join(cls.dir, "tss.csv")
+        cls.lo_csv = os.path.join(cls.dir, "lo.csv")
+        for method, path in (("tss", cls.tss_csv), ("lo", cls.lo_csv)):
+            subprocess.run([EXE, HOP, "--method", method, "-o", path, "--quiet"], check=True)
+        cls.tss = plot_run.load_run(cls.tss_csv)
+        cls.lo = plot_run.load_run(cls.lo_csv)
+
+    def test_control_panels_draw_the_fraction_columns_and_slow_values_where_present(self):
+        fig = plot_run.make_figures([self.tss, self.lo], ["tss", "lo"])["controls"]
+        axes = fig.get_axes()
+        self.assertEqual(len(axes), 4)
+        for ax, (column, slow_column, _) in zip(axes, plot_run.CONTROL_PANELS):
+            solid = [ln for ln in ax.get_lines() if ln.get_linestyle() == "-"]
+            dashed = [ln for ln in ax.get_lines() if ln.get_linestyle() == "--"]
+            self.assertEqual(len(solid), 2, column)
+            self.assertTrue(same(list(solid[0].get_ydata()), self.tss[column]), column)
+            self.assertTrue(same(list(solid[1].get_ydata()), self.lo[column]), column)
+            # Only tss has slow-timescale values, and the collective has none.
+            self.assertEqual(len(dashed), 1 if slow_column else 0, column)
+            if slow_column:
+                self.assertTrue(same(list(dashed[0].get_ydata()), self.tss[slow_column]))
+
+    def test_state_panels_compare_with_the_commands_and_the_desired_path(self):
+        fig = plot_run.make_figures([self.tss], ["tss"])["states"]
+        by_label = {}
+        for ax in fig.get_axes():
+            by_label[ax.get_ylabel()] = {ln.get_label(): ln for ln in ax.get_lines()}
+        theta = by_label["$\\theta$ (deg)"]
+        self.assertTrue(same(list(theta["tss, command"].get_ydata()), self.tss["theta_cmd_deg"]))
+        altitude = by_label["altitude $-R_D$ (m)"]
+        self.assertTrue(same(list(altitude["desired"].get_ydata()),
+                             [-d for d in self.tss["R_D_des"]]))
+        self.assertTrue(same(list(altitude["tss"].get_ydata()), [-d for d in self.tss["R_D"]]))
+        track = by_label["north $R_N$ (m)"]
+        self.assertTrue(same(list(track["desired"].get_xdata()), self.tss["R_E_des"]))
+        # The hurdle-hop flies straight north: the east axis must not magnify centimetres.
+        east_lo, east_hi = fig.get_axes()[5].get_xlim()
+        self.assertGreater(east_hi - east_lo, 0.04 * max(self.tss["R_N_des"]))
+
+    def test_command_writes_png_and_svg_of_both_figures(self):
+        out = os.path.join(self.dir, "figures")
+        with contextlib.redirect_stdout(io.StringIO()):
+            self.assertEqual(plot_run.main([self.tss_csv, self.lo_csv, "-o", out, "--name", "hop"]), 0)
+        for kind in ("controls", "states"):
+            with open(os.path.join(out, f"hop_{kind}.png"), "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+            root = ElementTree.parse(os.path.join(out, f"hop_{kind}.svg")).getroot()
+            self.assertTrue(root.tag.endswith("svg"))
+
+    def check_error(self, text, expected):
+        path = os.path.join(self.dir, "bad.csv")
+        with open(path, "w") as f:
+            f.write(text)
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err):
+            self.assertEqual(plot_run.main([path, "-o", self.dir]), 2)
+        self.assertIn(f"error: {path}:{expected}", err.getvalue())
+
+    def test_missing_column_names_the_header_line_and_the_column(self):
+        with open(self.tss_csv) as f:
+            header, first = f.readline(), f.readline()
+        self.check_error(header.replace("theta_deg,", "") + first, "1: missing column(s) theta_deg")
+
+    def test_bad_cell_names_its_line_and_column(self):
+        with open(self.tss_csv) as f:
+            header, first, second = f.readline(), f.readline(), f.readline()
+        names = header.strip().split(",")
+        cells = second.strip().split(",")
+        cells[names.index("V")] = "fast"
+        self.check_error(header + first + ",".join(cells) + "\n", "3: column V: not a number")
+
+    def test_unreadable_file_exits_2(self):
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err):
+            self.assertEqual(plot_run.main([os.path.join(self.dir, "absent.csv")]), 2)
+        self.assertIn("cannot read", err.getvalue())
+
+
+if __name__ == "__main__":
+    unittest.main()
