@@ -25,6 +25,8 @@ add_library(tss_inverse
   src/io/builtin_models.cpp
   src/io/maneuver_file.cpp
   src/io/run_output.cpp
+  src/io/text_file.cpp
+  src/io/trajectory_table.cpp
   src/inverse/instantiations.cpp
   src/sim/cvode_integrator.cpp
   src/trajectory/expression_function.cpp)

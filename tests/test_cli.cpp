@@ -2,66 +2,15 @@
 // and report contents.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
-#include <vector>
+
+#include "cli_fixtures.hpp"
 
 namespace fs = std::filesystem;
 
+using namespace tss_test;
+
 namespace {
-
-struct Csv {
-  std::map<std::string, std::vector<double>> columns;
-  const std::vector<double>& operator[](const std::string& name) const { return columns.at(name); }
-  std::size_t rows() const { return columns.begin()->second.size(); }
-};
-
-Csv read_csv(const fs::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream header(line);
-  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
-  Csv csv;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::string cell;
-    for (const auto& name : names) {
-      std::getline(row, cell, ',');
-      csv.columns[name].push_back(std::stod(cell));
-    }
-  }
-  return csv;
-}
-
-struct CommandRun {
-  int exit_code;
-  std::string output;
-  fs::path dir;
-};
-
-// Runs tss_inverse with `args` in a fresh directory; stdout and stderr go to out.txt.
-CommandRun run(const std::string& args, const std::string& tag) {
-  const fs::path dir = fs::temp_directory_path() / ("tss_cli_" + tag);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::string cmd =
-      "cd '" + dir.string() + "' && '" TSS_INVERSE_EXE "' " + args + " > out.txt 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(dir / "out.txt");
-  std::stringstream s;
-  s << in.rdbuf();
-  return {WEXITSTATUS(status), s.str(), dir};
-}
-
-std::string maneuver(const std::string& name) {
-  return std::string(TSS_DATA) + "/maneuvers/" + name + ".yaml";
-}
 
 const char* kPaperManeuvers[] = {"hurdle_hop",    "slalom_sideslip", "slalom_heading",
                                  "side_step",     "turn_left_40s",   "turn_right_40s",
@@ -178,19 +127,6 @@ TEST(Cli, AnalyzePrintsPolesAndZeros) {
   EXPECT_EQ(j["outputs"], "R_N, R_E, R_D, psi");  // hover: the heading output set
   EXPECT_EQ(j["poles"].size(), 12u);
   EXPECT_FALSE(j["transmission_zeros"].empty());
-}
-
-TEST(Cli, InvalidInputExitsTwoWithFileAndLine) {
-  const CommandRun missing = run("/nonexistent/m.yaml", "missing");
-  EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_NE(missing.output.find("error: /nonexistent/m.yaml:0: cannot open"), std::string::npos)
-      << missing.output;
-  const fs::path bad = fs::temp_directory_path() / "tss_cli_bad.yaml";
-  std::ofstream(bad) << "trajectory:\n  kind: hurdle_hop\n  hieght: 40\n";
-  const CommandRun unknown = run(bad.string(), "unknown");
-  EXPECT_EQ(unknown.exit_code, 2);
-  EXPECT_NE(unknown.output.find(bad.string() + ":3: unknown key 'hieght'"), std::string::npos)
-      << unknown.output;
 }
 
 TEST(Cli, UsageErrorExitsOne) {

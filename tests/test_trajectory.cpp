@@ -147,3 +147,27 @@ TEST(Trajectory, CubicSplineInterpolatesAndIsTwiceContinuous) {
   // C2 across a knot.
   EXPECT_NEAR(s.eval(5.0 - 1e-9).d2, s.eval(5.0 + 1e-9).d2, 1e-6);
 }
+
+// A table of straight flight must start and end in straight flight: the ends carry the
+// table's slope, and beyond them the spline goes straight on (the solvers look past the end).
+TEST(Trajectory, CubicSplineKeepsTheEndSlopesAndExtrapolatesStraight) {
+  const CubicSpline line({0.0, 1.0, 2.0, 3.0}, {0.0, 30.0, 60.0, 90.0});
+  for (double x : {0.0, 1.5, 3.0, 3.5, -0.5}) {
+    EXPECT_NEAR(line.eval(x).value, 30.0 * x, 1e-9) << x;
+    EXPECT_NEAR(line.eval(x).d1, 30.0, 1e-9) << x;
+    EXPECT_NEAR(line.eval(x).d2, 0.0, 1e-9) << x;
+  }
+  std::vector<double> t, y;
+  for (int k = 0; k <= 8; ++k) {
+    t.push_back(k);
+    y.push_back(k * k * k);
+  }
+  const CubicSpline curve(t, y);
+  for (double end : {0.0, 8.0}) {  // C2 through the ends: curvature is zero on both sides
+    const auto in = curve.eval(end == 0.0 ? 1e-9 : end - 1e-9),
+               out = curve.eval(end == 0.0 ? -1e-9 : end + 1e-9);
+    EXPECT_NEAR(in.value, out.value, 1e-6);
+    EXPECT_NEAR(in.d1, out.d1, 1e-6);
+    EXPECT_NEAR(in.d2, out.d2, 1e-6);
+  }
+}

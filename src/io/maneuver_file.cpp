@@ -5,9 +5,9 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
+#include "text_file.hpp"
+#include "trajectory_table.hpp"
 #include "tss/core/units.hpp"
 #include "tss/io/model_file.hpp"
 #include "tss/trajectory/component_trajectories.hpp"
@@ -125,40 +125,16 @@ DesiredTrajectoryPtr expression_trajectory(const Context& c, const YAML::Node& t
 DesiredTrajectoryPtr table_trajectory(const Context& c, const YAML::Node& tr, double& duration) {
   c.r.reject_unknown_keys(tr, {"kind", "duration", "file"}, "trajectory");
   const YAML::Node file_node = c.r.require(tr, "file", "trajectory.file");
-  namespace fs = std::filesystem;
-  const fs::path path = fs::path(c.base_directory) / file_node.Scalar();
-  std::ifstream in(path);
-  if (!in) c.r.fail(file_node, "trajectory.file: cannot open '" + path.string() + "'");
-  std::string line;
-  std::getline(in, line);
-  std::vector<double> t, n, e, d;
-  int row = 1;
-  while (std::getline(in, line)) {
-    ++row;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream s(line);
-    double v[4];
-    if (!(s >> v[0] >> v[1] >> v[2] >> v[3])) {
-      throw InputError(path.string(), row, "expected four numbers t,R_N,R_E,R_D");
-    }
-    if (!t.empty() && !(v[0] > t.back())) {
-      throw InputError(path.string(), row,
-                       "times must increase (t = " + std::to_string(v[0]) + ")");
-    }
-    t.push_back(v[0]);
-    n.push_back(v[1]);
-    e.push_back(v[2]);
-    d.push_back(v[3]);
-  }
-  if (t.size() < 2) throw InputError(path.string(), row, "a table needs at least two rows");
-  if (std::abs(t.front()) > 1e-12)
-    throw InputError(path.string(), 2, "the table must start at t = 0");
+  const std::string path = (std::filesystem::path(c.base_directory) / file_node.Scalar()).string();
+  if (!std::filesystem::exists(path))
+    c.r.fail(file_node, "trajectory.file: cannot open '" + path + "'");
+  const TrajectoryTable table = read_trajectory_table(path);
+  const auto& t = table.time_s;
   if (!tr["duration"]) duration = t.back();
   return std::make_shared<trajectory::NorthEastDownTrajectory>(
-      std::make_shared<trajectory::CubicSpline>(t, n),
-      std::make_shared<trajectory::CubicSpline>(t, e),
-      std::make_shared<trajectory::CubicSpline>(t, d), duration);
+      std::make_shared<trajectory::CubicSpline>(t, table.north_m),
+      std::make_shared<trajectory::CubicSpline>(t, table.east_m),
+      std::make_shared<trajectory::CubicSpline>(t, table.down_m), duration);
 }
 
 DesiredTrajectoryPtr builtin_trajectory(const Context& c, const YAML::Node& tr,
@@ -238,8 +214,11 @@ void parse_model_section(const Context& c, const YAML::Node& node, Maneuver& m) 
   if (node["builtin"] && node["file"]) c.r.fail(node, "model: give builtin or file, not both");
   try {
     if (node["file"]) {
-      namespace fs = std::filesystem;
-      m.helicopter = load_model_file((fs::path(c.base_directory) / node["file"].Scalar()).string());
+      const std::string path =
+          (std::filesystem::path(c.base_directory) / node["file"].Scalar()).string();
+      if (!std::filesystem::exists(path))
+        c.r.fail(node["file"], "model.file: cannot open '" + path + "'");
+      m.helicopter = load_model_file(path);
     } else {
       const std::string name = node["builtin"] ? node["builtin"].Scalar() : "bo105";
       const auto names = builtin_model_names();
@@ -330,14 +309,22 @@ void parse_solver_section(const Context& c, const YAML::Node& s, Maneuver& m) {
     else
       c.r.fail(s["integrator"], "solver.integrator: expected rk4 or cvode, got '" + p + "'");
   }
+  if (!o.integration_step_divides_fast_step()) {
+    const YAML::Node at = s["integration_step"] ? s["integration_step"] : s;
+    c.r.fail(at, "solver.integration_step: " + std::to_string(o.integration_step_s) +
+                     " s must divide delta_t = slow_step / fast_intervals = " +
+                     std::to_string(o.fast_step_s()) + " s (at most 10^6 steps)");
+  }
   std::string why;
   if (!o.is_valid(&why)) c.r.fail(s, "solver: " + why);
 }
 
 }  // namespace
 
-Maneuver parse_maneuver(const std::string& yaml_text, const std::string& file_label,
-                        const std::string& base_directory) {
+namespace {
+
+Maneuver parse_maneuver_document(const std::string& yaml_text, const std::string& file_label,
+                                 const std::string& base_directory) {
   const Context c{detail::FieldReader{file_label}, base_directory};
   const YAML::Node root = detail::load_document(yaml_text, file_label);
   c.r.reject_unknown_keys(root, {"name", "model", "trajectory", "constraint", "solver", "output"},
@@ -370,6 +357,8 @@ Maneuver parse_maneuver(const std::string& yaml_text, const std::string& file_la
                                "' (known: hurdle_hop, slalom, side_step, turn, expression, table)");
     }
     for (double t = 0.0; t <= duration + 1e-9; t += 0.05) m.trajectory->at(t);
+  } catch (const trajectory::SpeedBelowRatesError& e) {
+    c.r.fail(tr["speed"], std::string("trajectory.speed: ") + e.what());
   } catch (const std::domain_error& e) {
     c.r.fail(tr, std::string("trajectory: ") + e.what());
   }
@@ -395,12 +384,17 @@ Maneuver parse_maneuver(const std::string& yaml_text, const std::string& file_la
   return m;
 }
 
+}  // namespace
+
+Maneuver parse_maneuver(const std::string& yaml_text, const std::string& file_label,
+                        const std::string& base_directory) {
+  return detail::with_yaml_errors_located(
+      file_label, [&] { return parse_maneuver_document(yaml_text, file_label, base_directory); });
+}
+
 Maneuver load_maneuver_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot open maneuver file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_maneuver(text.str(), path, std::filesystem::path(path).parent_path().string());
+  return parse_maneuver(read_text_file(path, "maneuver file"), path,
+                        std::filesystem::path(path).parent_path().string());
 }
 
 }  // namespace tss::io

@@ -3,9 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
-#include <sstream>
-
+#include "text_file.hpp"
 #include "tss/core/units.hpp"
 #include "yaml_fields.hpp"
 
@@ -52,7 +50,10 @@ model::ControlLimits control_limits(const detail::FieldReader& r, const YAML::No
 
 }  // namespace
 
-model::Helicopter parse_model(const std::string& yaml_text, const std::string& file_label) {
+namespace {
+
+model::Helicopter parse_model_document(const std::string& yaml_text,
+                                       const std::string& file_label) {
   const detail::FieldReader r{file_label};
   const YAML::Node root = detail::load_document(yaml_text, file_label);
   r.reject_unknown_keys(root,
@@ -106,6 +107,13 @@ model::Helicopter parse_model(const std::string& yaml_text, const std::string& f
   return heli;
 }
 
+}  // namespace
+
+model::Helicopter parse_model(const std::string& yaml_text, const std::string& file_label) {
+  return detail::with_yaml_errors_located(
+      file_label, [&] { return parse_model_document(yaml_text, file_label); });
+}
+
 bool is_model_file(const std::string& path) {
   try {
     const YAML::Node root = YAML::LoadFile(path);
@@ -116,11 +124,7 @@ bool is_model_file(const std::string& path) {
 }
 
 model::Helicopter load_model_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot open model file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_model(text.str(), path);
+  return parse_model(read_text_file(path, "model file"), path);
 }
 
 }  // namespace tss::io

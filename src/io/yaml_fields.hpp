@@ -29,6 +29,17 @@ inline YAML::Node load_document(const std::string& yaml_text, const std::string&
   return root;
 }
 
+// Runs `parse` and turns any yaml-cpp exception it lets through (a node used as the wrong kind
+// somewhere no explicit check caught) into an InputError at the node's line.
+template <typename Parse>
+auto with_yaml_errors_located(const std::string& file_label, Parse&& parse) {
+  try {
+    return parse();
+  } catch (const YAML::Exception& e) {
+    throw InputError(file_label, e.mark.is_null() ? 0 : e.mark.line + 1, "YAML: " + e.msg);
+  }
+}
+
 struct FieldReader {
   std::string file;
 
@@ -46,8 +57,9 @@ struct FieldReader {
 
   void reject_unknown_keys(const YAML::Node& map, std::initializer_list<const char*> allowed,
                            const std::string& where) const {
+    if (!map.IsMap()) fail(map, (where.empty() ? "the file" : where) + ": expected a mapping");
     for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "(a non-scalar key)";
       bool known = false;
       for (const char* a : allowed) known = known || key == a;
       if (!known)

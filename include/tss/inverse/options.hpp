@@ -43,6 +43,12 @@ struct TssOptions {
     return static_cast<int>(std::lround(fast_step_s() / integration_step_s));
   }
 
+  // delta_t / delta_eta is a whole number of RK4 steps (and not absurdly many).
+  bool integration_step_divides_fast_step() const {
+    const double ratio = fast_step_s() / integration_step_s;
+    return std::abs(ratio - std::round(ratio)) <= 1e-9 && ratio >= 1.0 - 1e-9 && ratio <= 1e6;
+  }
+
   bool is_valid(std::string* why) const {
     auto fail = [&](const std::string& m) {
       if (why) *why = m;
@@ -53,8 +59,7 @@ struct TssOptions {
     if (fast_intervals < 1) return fail("fast_intervals must be a positive integer");
     if (!(integration_step_s > 0.0) || !std::isfinite(integration_step_s))
       return fail("integration_step must be positive");
-    const double ratio = fast_step_s() / integration_step_s;
-    if (std::abs(ratio - std::round(ratio)) > 1e-9 || std::round(ratio) < 1.0)
+    if (!integration_step_divides_fast_step())
       return fail("integration_step must divide delta_t = slow_step / fast_intervals");
     if (!(drift_bandwidth_rad_s > 0.0)) return fail("drift_bandwidth must be positive");
     if (!(attitude_filter_frequency_rad_s > 0.0))

@@ -16,6 +16,12 @@
 
 namespace tss::trajectory {
 
+// The desired speed V(t) cannot contain the east/down rates prescribed with it.
+class SpeedBelowRatesError : public std::domain_error {
+ public:
+  using std::domain_error::domain_error;
+};
+
 class NorthEastDownTrajectory final : public DesiredTrajectory {
  public:
   NorthEastDownTrajectory(ScalarFunctionPtr north, ScalarFunctionPtr east, ScalarFunctionPtr down,
@@ -87,7 +93,7 @@ class IntegratedHorizontalTrajectory : public DesiredTrajectory {
   // cannot contain the prescribed rates.
   static Derivatives3 sqrt_of_squares(double Q, double Q1, double Q2, double t) {
     if (!(Q > 0.0)) {
-      throw std::domain_error(
+      throw SpeedBelowRatesError(
           "desired speed is smaller than the east/down rates it must contain at t = " +
           std::to_string(t) + " s");
     }

@@ -33,9 +33,13 @@ class CubicSpline final : public ScalarFunction {
     std::size_t k = 0;
     while (k + 2 < t_.size() && t > t_[k + 1]) ++k;
     const double h = t_[k + 1] - t_[k];
-    if (t <= t_.front() || t >= t_.back()) {  // hold the end values outside the table
-      const double y = t <= t_.front() ? y_.front() : y_.back();
-      return {y, 0.0, 0.0, 0.0};
+    // Outside the table: straight on with the end slope. The natural ends have zero curvature,
+    // so this stays C2 (the solvers look ahead past the last row, and start at the first).
+    if (t < t_.front() || t > t_.back()) {
+      const bool before = t < t_.front();
+      const double t_end = before ? t_.front() : t_.back();
+      const Derivatives3 end = eval(t_end);
+      return {end.value + end.d1 * (t - t_end), end.d1, 0.0, 0.0};
     }
     const double a = (t_[k + 1] - t) / h, b = (t - t_[k]) / h;
     const double value = a * y_[k] + b * y_[k + 1] +
