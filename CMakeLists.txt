@@ -11,25 +11,36 @@ option(TSS_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(TSS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TSS_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(TSS_BUILD_APPS "Build the tss_inverse command" ON)
+option(TSS_BUILD_FUZZERS "Build the libFuzzer harnesses (clang only; see fuzz/)" OFF)
+
+# Reading maneuver and model files (also compiled on its own by the fuzz harness).
+set(TSS_INPUT_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/input_error.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/model_file.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/builtin_models.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/maneuver_file.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/text_file.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/trajectory_table.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/trajectory/expression_function.cpp)
 
 include(GNUInstallDirs)
-include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
+if(TSS_BUILD_FUZZERS)
+  # The fuzz preset builds the harness alone (clang), without the solvers, the tests or the
+  # dependencies only they need.
+  add_subdirectory(fuzz)
+  return()
+endif()
+include(cmake/Dependencies.cmake)
 
 # Where the shipped models live: the build tree for tests, the install tree for users.
 set(TSS_DATA_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/tss_inverse")
 
 add_library(tss_inverse
-  src/io/input_error.cpp
-  src/io/model_file.cpp
-  src/io/builtin_models.cpp
-  src/io/maneuver_file.cpp
+  ${TSS_INPUT_SOURCES}
   src/io/run_output.cpp
-  src/io/text_file.cpp
-  src/io/trajectory_table.cpp
   src/inverse/instantiations.cpp
-  src/sim/cvode_integrator.cpp
-  src/trajectory/expression_function.cpp)
+  src/sim/cvode_integrator.cpp)
 add_library(tss_inverse::tss_inverse ALIAS tss_inverse)
 target_include_directories(tss_inverse PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -87,7 +87,7 @@ TEST(ManeuverFile, WrongTypesAndBadValues) {
                 .find("solver.fast_intervals: must be a positive integer"),
             std::string::npos);
   EXPECT_NE(error_of(with("slow_step: 0.25", "slow_step: 0.25\n  integration_step: 0.05"))
-                .find("solver.integration_step: 0.050000 s must divide delta_t"),
+                .find("solver.integration_step: 0.05 s must divide delta_t"),
             std::string::npos);
   EXPECT_NE(
       error_of(with("duration: 10", "duration: 0")).find("trajectory.duration: must be positive"),

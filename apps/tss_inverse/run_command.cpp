@@ -115,16 +115,23 @@ int run_command(int argc, char** argv) {
   }
   inverse::Constraint constraint = m.constraint;
   ProgressBar progress(!quiet && isatty(STDERR_FILENO));
-  const inverse::InverseResult result = [&] {
+  inverse::InverseResult result;
+  try {
     if (m.method == io::Method::kTss) {
       inverse::TssSolver solver(model, *m.trajectory, constraint, m.tss);
       solver.set_progress(progress.callback());
-      return solver.solve(trim.state, trim.control);
+      result = solver.solve(trim.state, trim.control);
+    } else {
+      inverse::LoSolver solver(model, *m.trajectory, constraint, lo);
+      solver.set_progress(progress.callback());
+      result = solver.solve(trim.state, trim.control);
     }
-    inverse::LoSolver solver(model, *m.trajectory, constraint, lo);
-    solver.set_progress(progress.callback());
-    return solver.solve(trim.state, trim.control);
-  }();
+  } catch (const std::exception& e) {  // out of memory and the like: no result to write
+    progress.finish();
+    std::fprintf(stderr, "error: %s: inverse simulation aborted: %s\n", maneuver_path.c_str(),
+                 e.what());
+    return kInverseFailed;
+  }
   progress.finish();
   const inverse::RunMetrics metrics =
       inverse::compute_metrics(result, *m.trajectory, model.limits(), m.tss.fast_step_s());

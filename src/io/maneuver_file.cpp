@@ -122,6 +122,19 @@ DesiredTrajectoryPtr expression_trajectory(const Context& c, const YAML::Node& t
                                                                duration);
 }
 
+// Longer maneuvers are refused rather than left to run for hours or exhaust memory.
+constexpr double kMaxDurationS = 3600.0;
+
+void check_duration(const Context& c, const YAML::Node& tr, double duration) {
+  const YAML::Node at = tr["duration"] ? tr["duration"] : tr;
+  if (!(duration > 0.0))
+    c.r.fail(at, "trajectory.duration: must be positive, got " + detail::number_text(duration));
+  if (duration > kMaxDurationS) {
+    c.r.fail(at, "trajectory.duration: " + detail::number_text(duration) +
+                     " s is longer than the 3600 s (one hour) a maneuver may last");
+  }
+}
+
 DesiredTrajectoryPtr table_trajectory(const Context& c, const YAML::Node& tr, double& duration) {
   c.r.reject_unknown_keys(tr, {"kind", "duration", "file"}, "trajectory");
   const YAML::Node file_node = c.r.require(tr, "file", "trajectory.file");
@@ -205,7 +218,8 @@ DesiredTrajectoryPtr builtin_trajectory(const Context& c, const YAML::Node& tr,
   m.turn_duration_s = pos("turn_duration", m.turn_duration_s);
   m.settle_s = num("settle", m.settle_s);
   m.altitude_m = num("altitude", m.altitude_m);
-  duration = m.duration_s();
+  duration = m.duration_s();  // start + turn_duration + settle
+  check_duration(c, tr, duration);
   return trajectory::make_trajectory(m);
 }
 
@@ -311,9 +325,9 @@ void parse_solver_section(const Context& c, const YAML::Node& s, Maneuver& m) {
   }
   if (!o.integration_step_divides_fast_step()) {
     const YAML::Node at = s["integration_step"] ? s["integration_step"] : s;
-    c.r.fail(at, "solver.integration_step: " + std::to_string(o.integration_step_s) +
+    c.r.fail(at, "solver.integration_step: " + detail::number_text(o.integration_step_s) +
                      " s must divide delta_t = slow_step / fast_intervals = " +
-                     std::to_string(o.fast_step_s()) + " s (at most 10^6 steps)");
+                     detail::number_text(o.fast_step_s()) + " s (at most 10^6 steps)");
   }
   std::string why;
   if (!o.is_valid(&why)) c.r.fail(s, "solver: " + why);
@@ -346,6 +360,7 @@ Maneuver parse_maneuver_document(const std::string& yaml_text, const std::string
     if (kind == "expression") {
       duration =
           c.r.positive(c.r.require(tr, "duration", "trajectory.duration"), "trajectory.duration");
+      check_duration(c, tr, duration);  // before sampling and integrating the expressions
       m.trajectory = expression_trajectory(c, tr, duration);
     } else if (kind == "table") {
       if (tr["duration"]) duration = c.r.positive(tr["duration"], "trajectory.duration");
@@ -356,6 +371,7 @@ Maneuver parse_maneuver_document(const std::string& yaml_text, const std::string
       c.r.fail(tr["kind"], "trajectory.kind: unknown kind '" + kind +
                                "' (known: hurdle_hop, slalom, side_step, turn, expression, table)");
     }
+    check_duration(c, tr, duration);
     for (double t = 0.0; t <= duration + 1e-9; t += 0.05) m.trajectory->at(t);
   } catch (const trajectory::SpeedBelowRatesError& e) {
     c.r.fail(tr["speed"], std::string("trajectory.speed: ") + e.what());
@@ -377,6 +393,17 @@ Maneuver parse_maneuver_document(const std::string& yaml_text, const std::string
     }
   }
   if (root["solver"]) parse_solver_section(c, root["solver"], m);
+  // Memory and time grow with the number of RK4 steps; refuse what would not finish.
+  constexpr double kMaxIntegrationSteps = 1e6;
+  if (duration / m.tss.integration_step_s > kMaxIntegrationSteps) {
+    const YAML::Node solver = root["solver"];
+    const YAML::Node at = solver && solver["integration_step"] ? solver["integration_step"]
+                          : solver                             ? solver
+                                                               : root;
+    c.r.fail(at, "solver.integration_step: " + detail::number_text(m.tss.integration_step_s) +
+                     " s makes " + detail::number_text(duration / m.tss.integration_step_s) +
+                     " RK4 steps over the maneuver (at most 10^6)");
+  }
   if (root["output"]) {
     c.r.reject_unknown_keys(root["output"], {"csv"}, "output");
     if (root["output"]["csv"]) m.csv_path = root["output"]["csv"].Scalar();

@@ -4,12 +4,20 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <initializer_list>
 #include <string>
 
 #include "tss/io/input_error.hpp"
 
 namespace tss::io::detail {
+
+// A number as a person would write it in the file (%g).
+inline std::string number_text(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
 
 inline int line_of(const YAML::Node& node) {
   return node.Mark().line >= 0 ? node.Mark().line + 1 : 0;

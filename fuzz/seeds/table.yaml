@@ -1,0 +1,3 @@
+trajectory:
+  kind: table
+  file: path.csv
