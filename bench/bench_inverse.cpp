@@ -32,10 +32,7 @@ Case make_case(trajectory::DesiredTrajectoryPtr desired, inverse::Constraint con
 const Case& hurdle_hop(int stretch = 1) {
   static std::map<int, Case> cases;
   if (!cases.count(stretch)) {
-    trajectory::HurdleHop hop;  // same shape, `stretch` times slower and longer
-    hop.hop_duration_s *= stretch;
-    hop.start_s *= stretch;
-    hop.duration_s *= stretch;
+    const auto hop = trajectory::HurdleHop{}.stretched(stretch);
     cases.emplace(stretch, make_case(trajectory::make_trajectory(hop),
                                      {inverse::ExtraCondition::kSideslip, 0.0}));
   }

@@ -1,5 +1,5 @@
-// The derivative function and one RK4 step allocate nothing: Eigen's runtime check and a
-// global allocation counter both stay silent inside the hot calls.
+// The derivative function, one RK4 step, the fast problem and whole solves allocate nothing
+// in their loops: Eigen's runtime check and a global allocation counter both stay silent.
 // EIGEN_RUNTIME_NO_MALLOC and TSS_NO_EXTERN_TEMPLATES are set for this executable (CMake).
 #include <gtest/gtest.h>
 
@@ -10,9 +10,13 @@
 #include "model_fixtures.hpp"
 #include "tss/inverse/attitude_filter.hpp"
 #include "tss/inverse/fast_problem.hpp"
+#include "tss/inverse/initial_condition.hpp"
+#include "tss/inverse/lo_solver.hpp"
+#include "tss/inverse/tss_solver.hpp"
 #include "tss/model/helicopter.hpp"
 #include "tss/sim/counted_dynamics.hpp"
 #include "tss/sim/rk4.hpp"
+#include "tss/trajectory/maneuvers.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -85,10 +89,62 @@ TEST(Allocation, FastProblemIntervalsAllocateNothing) {
   EXPECT_GT(x(core::kTheta), x0(core::kTheta) + 0.005);  // it did pitch up
 }
 
+// A whole solve allocates only while it sets up (result storage sized for the maneuver, the
+// NLopt handle): the 60 s hurdle-hop makes exactly as many allocations as the 30 s one, so
+// no interval of the slow problem, the fast problem, LO or the verification allocates, and
+// Eigen never allocates at all. (NLopt's SLSQP mallocs its work arrays inside every
+// nlopt_optimize call; that C allocation is outside this counter and outside our control.)
+struct SolveAllocations {
+  long tss_drift, tss_paper, lo;
+};
+
+SolveAllocations allocations_of(const trajectory::HurdleHop& hop) {
+  const auto desired = trajectory::make_trajectory(hop);
+  const auto m = model::make_model(test::helicopter("bo105"), 30.87);
+  const auto trim = inverse::initial_trim(m, *desired);
+  const inverse::Constraint sideslip{inverse::ExtraCondition::kSideslip, 0.0};
+  inverse::TssOptions paper;
+  paper.drift_correction = false;
+  SolveAllocations counts{};
+  auto count = [&](auto&& solve) {
+    const long before = g_allocations.load();
+    Eigen::internal::set_is_malloc_allowed(false);
+    const inverse::InverseResult r = solve();
+    Eigen::internal::set_is_malloc_allowed(true);
+    const long n = g_allocations.load() - before;
+    EXPECT_TRUE(r.ok()) << r.message;
+    EXPECT_NEAR(r.end_time_s, hop.duration_s, 1e-9);
+    return n;
+  };
+  counts.tss_drift = count([&] {
+    return inverse::TssSolver(m, *desired, sideslip, inverse::TssOptions{})
+        .solve(trim.state, trim.control);
+  });
+  counts.tss_paper = count([&] {
+    return inverse::TssSolver(m, *desired, sideslip, paper).solve(trim.state, trim.control);
+  });
+  counts.lo = count([&] {
+    return inverse::LoSolver(m, *desired, sideslip, inverse::LoOptions{})
+        .solve(trim.state, trim.control);
+  });
+  return counts;
+}
+
+TEST(Allocation, WholeSolvesAllocateOnlyInSetUp) {
+  const SolveAllocations once = allocations_of(trajectory::HurdleHop{});
+  const SolveAllocations twice = allocations_of(trajectory::HurdleHop{}.stretched(2.0));
+  EXPECT_EQ(twice.tss_drift, once.tss_drift);
+  EXPECT_EQ(twice.tss_paper, once.tss_paper);
+  EXPECT_EQ(twice.lo, once.lo);
+  EXPECT_LT(once.tss_drift, 40);  // a handful of reserve() calls, not one per interval
+  EXPECT_LT(once.lo, 40);
+}
+
 TEST(Allocation, TheCounterSeesAnAllocation) {
-  // The counter must not be vacuous.
+  // The counter must not be vacuous. Direct calls of ::operator new cannot be elided (a
+  // new-expression's can, and GCC does at -O3).
   const long before = g_allocations.load();
-  auto* v = new std::vector<double>(100);
-  delete v;
-  EXPECT_GE(g_allocations.load() - before, 2);
+  void* p = ::operator new(64);
+  ::operator delete(p);
+  EXPECT_EQ(g_allocations.load() - before, 1);
 }

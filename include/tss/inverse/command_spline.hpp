@@ -17,6 +17,11 @@ class CommandSpline {
     values_.push_back(initial);
     slopes_.push_back(SlowControl::Zero());
   }
+  // Room for `nodes` nodes, so that push_node does not allocate inside the solver loops.
+  void reserve(std::size_t nodes) {
+    values_.reserve(nodes);
+    slopes_.reserve(nodes);
+  }
   // Appends the node at t0 + size() * step.
   void push_node(const SlowControl& value, const SlowControl& slope) {
     values_.push_back(value);
@@ -49,6 +54,17 @@ class CommandSpline {
     const double d00 = (6 * s * s - 6 * s) / dt_, d10 = 3 * s * s - 4 * s + 1;
     const double d01 = (-6 * s * s + 6 * s) / dt_, d11 = 3 * s * s - 2 * s;
     rate = d00 * values_[k] + d10 * slopes_[k] + d01 * values_[k + 1] + d11 * slopes_[k + 1];
+  }
+  // The collective delta_C(t) alone (the fast problem's integrations need only this).
+  double collective(double t) const {
+    if (values_.size() < 2 || t <= t0_) return values_.front()(0);
+    if (t >= end_time()) return values_.back()(0) + (t - end_time()) * slopes_.back()(0);
+    const auto k = std::min(static_cast<std::size_t>((t - t0_) / dt_), values_.size() - 2);
+    const double s = (t - t0_ - dt_ * static_cast<double>(k)) / dt_;
+    const double h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s;
+    const double h01 = -2 * s * s * s + 3 * s * s, h11 = s * s * s - s * s;
+    return h00 * values_[k](0) + h10 * dt_ * slopes_[k](0) + h01 * values_[k + 1](0) +
+           h11 * dt_ * slopes_[k + 1](0);
   }
   SlowControl value(double t) const {
     SlowControl v, r;

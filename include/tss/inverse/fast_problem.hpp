@@ -3,7 +3,8 @@
 // controls u_F = (delta_A, delta_B, delta_P), constant over delta_t, such that the attitude
 // at the end meets the filtered command. Newton's method with a forward-difference Jacobian
 // from short RK4 integrations of the model (step delta_eta), warm-started from the previous
-// sub-interval; the Jacobian is computed once per sub-interval and reused (inverse/newton.hpp).
+// sub-interval; the Jacobian is carried over from the previous sub-interval and recomputed
+// when a step stalls (inverse/newton.hpp).
 // Fixed-size types only: no heap allocation.
 #include "tss/core/solver_status.hpp"
 #include "tss/inverse/command_spline.hpp"
@@ -39,7 +40,7 @@ class FastProblem {
     const double h = options_.integration_step_s;
     core::State x = x0;
     for (int k = 0; k < n; ++k) {
-      const double collective = commands.value(t0 + (k + 0.5) * h)(0);
+      const double collective = commands.collective(t0 + (k + 0.5) * h);
       core::Control u;
       u << fast(0), fast(1), collective, fast(2);
       x = sim::rk4_step(f_, x, u, h);
@@ -56,13 +57,18 @@ class FastProblem {
     settings.max_iterations = options_.max_newton_iterations;
     settings.tolerance = options_.attitude_tolerance_rad;
     core::State x_end;
+    // Linear extrapolation from the two previous sub-intervals starts Newton closer.
+    const core::Vector3<double> start =
+        has_previous_ ? core::Vector3<double>(2.0 * fast_guess - previous_) : fast_guess;
+    previous_ = fast_guess;
+    has_previous_ = true;
     const auto outcome = solve_newton<3>(
         [&](const core::Vector3<double>& u, bool probe) {
           const core::State x = integrate(x0, t0, commands, u);
           if (!probe) x_end = x;
           return residual(x, target_attitude, target_rate);
         },
-        fast_guess, settings);
+        start, settings, jacobian_);
     const core::Vector3<double>& u = outcome.x;
     result.status = outcome.status;
     result.iterations = outcome.iterations;
@@ -91,6 +97,9 @@ class FastProblem {
 
   sim::CountedDynamics<Model>& f_;
   const TssOptions& options_;
+  NewtonJacobian<3> jacobian_;  // carried from sub-interval to sub-interval
+  core::Vector3<double> previous_ = core::Vector3<double>::Zero();  // solution before the guess
+  bool has_previous_ = false;
 };
 
 // Compiled once in src/inverse/instantiations.cpp (TSS_NO_EXTERN_TEMPLATES: compile here).

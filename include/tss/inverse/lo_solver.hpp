@@ -6,7 +6,8 @@
 //  - the classic integration method (Hess et al., Thomson and Bradley): the same with the
 //    outputs matched at the end of the step (delta_tau = delta_t).
 // Each step is a square 4x4 system solved by the shared Newton solver (inverse/newton.hpp)
-// with the same forward differences, tolerances and RK4 as the two-timescale method; a step
+// with the same forward differences, Jacobian reuse, tolerances and RK4 as the two-timescale
+// method; a step
 // whose solution leaves the control limits is reported as saturation, not clamped.
 #include <cmath>
 #include <string>
@@ -67,21 +68,26 @@ class LoSolver {
     const int per_step =
         static_cast<int>(std::lround(options_.step_s / options_.integration_step_s));
     const double h = options_.integration_step_s;
+    result.fast_controls.reserve(static_cast<std::size_t>(steps) + 1);  // no growth in the loop
     NewtonSettings settings;
     settings.max_iterations = options_.max_newton_iterations;
     settings.tolerance = options_.position_tolerance_m;
 
-    const double c0 = cpu_seconds_now();
+    const double c0 = phase_seconds_now();
     core::State x = x0;
-    core::Control u = u0;
+    core::Control u = u0, u_before = u0;
+    NewtonJacobian<4> jacobian;  // carried from step to step, refreshed when it stalls
     for (int k = 0; k < steps; ++k) {
       const double t = k * options_.step_s;
       const auto des = desired_.at(t + options_.delay_s);
+      // Linear extrapolation from the two previous steps starts Newton closer (as in the
+      // fast problem).
+      const core::Control start = k > 0 ? core::Control(2.0 * u - u_before) : u;
       const auto outcome = solve_newton<4>(
           [&](const core::Control& uk, bool) {
             return output_error(sim::rk4_steps(f, x, uk, h, look_ahead), des.position);
           },
-          u, settings);
+          start, settings, jacobian);
       result.stats.newton_iterations += outcome.iterations;
       const int violated = model_.limits().first_violation(outcome.x, 1e-9);
       if (outcome.status != core::SolverStatus::kConverged || violated >= 0) {
@@ -104,13 +110,14 @@ class LoSolver {
         }
         break;
       }
+      u_before = u;
       u = outcome.x;
       result.fast_controls.push_back(t, u);
       x = sim::rk4_steps(f, x, u, h, per_step);
       result.end_time_s = t + options_.step_s;
       if (progress_) progress_(result.end_time_s, desired_.duration_s());
     }
-    result.stats.slow.cpu_seconds = cpu_seconds_now() - c0;
+    result.stats.slow.cpu_seconds = phase_seconds_now() - c0;
     result.stats.slow.rhs_evaluations = f.evaluations();
     inverse::verify(model_, x0, options_.integration_step_s, options_.verification_integrator,
                     result);

@@ -7,13 +7,18 @@
 // at the end of the interval comes from the cubic-helix expansion (eq. 18, Appendix) or from
 // RK4 on eq. 11; the conditions R(t1) = R_target and the extra condition (sideslip or
 // heading) are solved by NLopt LD_SLSQP with bounds, and re-checked after NLopt stops.
+//
+// Cost: SLSQP gets the Jacobian of the conditions from the previous interval, kept up to date
+// by Broyden's secant update from the points it evaluates (one residual evaluation per point
+// instead of five for a forward difference), and stops as soon as a point meets the conditions
+// to 1e-9. Where that does not converge quickly it restarts with forward-difference Jacobians.
+#include <algorithm>
 #include <cmath>
-#include <nlopt.hpp>
 #include <string>
-#include <vector>
 
 #include "tss/core/solver_status.hpp"
 #include "tss/inverse/command_spline.hpp"
+#include "tss/inverse/nlopt_slsqp.hpp"
 #include "tss/inverse/options.hpp"
 #include "tss/model/linear_aero_model.hpp"
 #include "tss/model/model_concept.hpp"
@@ -48,12 +53,13 @@ class SlowProblem {
         options_(options),
         constraint_(constraint),
         trim_control_(trim_control),
-        opt_(nlopt::LD_SLSQP, 4) {
-    opt_.set_min_objective(&SlowProblem::objective, this);
-    opt_.add_equality_mconstraint(&SlowProblem::equalities, this, std::vector<double>(4, 1e-10));
-    opt_.add_inequality_mconstraint(&SlowProblem::fast_limits, this, std::vector<double>(6, 1e-10));
+        opt_(4) {
+    const double equality_tol[4] = {1e-10, 1e-10, 1e-10, 1e-10};
+    const double inequality_tol[6] = {1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10};
+    opt_.set_objective(&SlowProblem::objective, this);
+    opt_.add_equalities(4, &SlowProblem::equalities, this, equality_tol);
+    opt_.add_inequalities(6, &SlowProblem::fast_limits, this, inequality_tol);
     opt_.set_xtol_rel(1e-12);
-    opt_.set_maxeval(options.max_slow_iterations);
   }
 
   // NLopt holds a pointer to this object.
@@ -67,28 +73,31 @@ class SlowProblem {
     target_ = target_position_I;
     guess_ = z_guess;
     evaluations_ = 0;
+    evaluation_.z.setConstant(NAN);  // a new start and target: forget the cached point
     update_fast_jacobian(z_guess);
 
     const auto& lim = f_.model().limits();
     // Bounds: collective within its range; tilt below 80 deg, away from eq. 4's singularity.
     constexpr double kMaxTilt = 1.4;
-    opt_.set_lower_bounds({lim.min(core::kDeltaC), -kMaxTilt, -kMaxTilt, z_guess(3) - 3.0});
-    opt_.set_upper_bounds({lim.max(core::kDeltaC), kMaxTilt, kMaxTilt, z_guess(3) + 3.0});
-    std::vector<double> z(z_guess.data(), z_guess.data() + 4);
-    for (int i = 0; i < 4; ++i) {  // NLopt rejects a start outside the bounds
-      z[i] = std::clamp(z[i], opt_.get_lower_bounds()[i], opt_.get_upper_bounds()[i]);
-    }
+    const double lower[4] = {lim.min(core::kDeltaC), -kMaxTilt, -kMaxTilt, z_guess(3) - 3.0};
+    const double upper[4] = {lim.max(core::kDeltaC), kMaxTilt, kMaxTilt, z_guess(3) + 3.0};
+    opt_.set_bounds(lower, upper);
+    double z[4];
+    for (int i = 0; i < 4; ++i)
+      z[i] = std::clamp(z_guess(i), lower[i], upper[i]);  // NLopt
+                                                          // needs it
     SlowSolution sol;
-    double objective_value = 0.0;
-    try {
-      opt_.optimize(z, objective_value);
-    } catch (const std::exception& e) {
-      sol.message = e.what();  // roundoff_limited and friends: re-checked below
+    // Secant Jacobians from the previous interval first; forward differences if that stalls.
+    found_ = false;
+    if (have_jacobian_) run_slsqp(z, Gradients::kSecant, kSecantEvaluations, sol);
+    if (!found_) run_slsqp(z, Gradients::kFiniteDifference, options_.max_slow_iterations, sol);
+    if (found_) {
+      for (int i = 0; i < 4; ++i) z[i] = found_z_(i);
     }
-    sol.z = Eigen::Map<const SlowControl>(z.data());
-    // SLSQP stops on small steps; accept only what the residuals say (polish by Newton on the
-    // square system if SLSQP stopped just short).
-    Residuals r = residuals(sol.z);
+    sol.z = Eigen::Map<const SlowControl>(z);
+    // Accept only what the residuals say (polish by Newton on the square system if SLSQP
+    // stopped just short).
+    Residuals r = found_ ? found_residuals_ : residuals(sol.z);
     for (int k = 0; k < 4 && r.position.norm() > options_.position_tolerance_m; ++k) {
       newton_polish(sol.z);
       r = residuals(sol.z);
@@ -110,11 +119,15 @@ class SlowProblem {
     return sol;
   }
 
+  // Evaluations SLSQP gets with secant Jacobians before it falls back to finite differences.
+  static constexpr int kSecantEvaluations = 12;
+
   // Slow states at the end of the interval from `start` with the slow control z held.
   SlowStart predict_end(const SlowStart& start, const SlowControl& z) {
     start_ = start;
     target_.setZero();
     guess_ = z;
+    evaluation_.z.setConstant(NAN);
     update_fast_jacobian(z);
     const Residuals r = residuals(z);
     return {r.end_position, r.end_velocity};
@@ -160,6 +173,7 @@ class SlowProblem {
     core::Vector3<double> end_position, end_velocity;
     double extra = 0.0;
     core::Vector3<double> fast_controls;
+    double collective = 0.0;
     trajectory::TrajectoryPoint point;
   };
 
@@ -171,6 +185,26 @@ class SlowProblem {
     x(core::kTheta) = z(2);
     x(core::kPsi) = z(3);
     return x;
+  }
+
+  enum class Gradients { kSecant, kFiniteDifference };
+
+  void run_slsqp(double* z, Gradients gradients, int max_evaluations, SlowSolution& sol) {
+    gradients_ = gradients;
+    previous_.z.setConstant(NAN);  // no secant pair across restarts
+    opt_.set_maxeval(max_evaluations);
+    double objective_value = 0.0;
+    const nlopt_result status = opt_.optimize(z, objective_value);
+    if (status < 0 && status != NLOPT_FORCED_STOP && status != NLOPT_ROUNDOFF_LIMITED)
+      sol.message = "NLopt SLSQP status " + std::to_string(static_cast<int>(status));
+  }
+
+  // A point that meets the conditions a thousand times tighter than the solution is judged by
+  // ends SLSQP's iterations: the system is square, so there is nothing left to
+  // optimise.
+  bool meets_conditions(const Residuals& r) const {
+    return r.position.norm() <= 1e-3 * options_.position_tolerance_m && std::abs(r.extra) <= 1e-9 &&
+           violated(r.fast_controls, r.collective) < 0;
   }
 
   void update_fast_jacobian(const SlowControl& z) {
@@ -194,18 +228,19 @@ class SlowProblem {
     Residuals r;
     const QuasiSteady q0 = quasi_steady(start_.velocity_I, z);
     r.fast_controls = q0.fast_controls;
+    r.collective = z(0);
     r.point.position = start_.position_I;
     r.point.velocity = start_.velocity_I;
     r.point.acceleration = q0.acceleration_I;
     core::Vector3<double> end_position, end_velocity, mid_velocity;
     if (options_.predictor == SlowPredictor::kCubicHelix) {
-      // Third derivative by differentiating eq. 11 along the flow: jerk = (d a / d V) a.
+      // Third derivative by differentiating eq. 11 along the flow: jerk = (d a / d V) a, by a
+      // forward difference (exact to roundoff where a is affine in V, as for the linear-aero
+      // model; O(eps |a|^2) otherwise).
       const double eps = 1e-3;
       const core::Vector3<double> ap =
           quasi_steady(start_.velocity_I + eps * q0.acceleration_I, z).acceleration_I;
-      const core::Vector3<double> am =
-          quasi_steady(start_.velocity_I - eps * q0.acceleration_I, z).acceleration_I;
-      r.point.jerk = (ap - am) / (2.0 * eps);
+      r.point.jerk = (ap - q0.acceleration_I) / eps;
       const auto end = trajectory::predict_cubic_helix(r.point, options_.slow_step_s);
       end_position = end.position;
       end_velocity = end.velocity;
@@ -284,61 +319,122 @@ class SlowProblem {
     return value;
   }
 
-  static void equalities(unsigned m, double* result, unsigned n, const double* x, double* grad,
-                         void* data) {
-    auto* self = static_cast<SlowProblem*>(data);
+  // Equalities (R(t1) - target, extra condition) and inequalities (u_F_bar within limits) at
+  // z, with their Jacobians when asked. NLopt asks for both at the same point, one after the
+  // other: the second call is served from the cache, so each point costs one residual
+  // evaluation (plus four for a forward-difference Jacobian).
+  struct Evaluation {
+    SlowControl z = SlowControl::Constant(NAN);
+    bool has_jacobian = false;
+    Eigen::Matrix<double, 4, 1> equalities = Eigen::Matrix<double, 4, 1>::Zero();
+    Eigen::Matrix<double, 6, 1> inequalities = Eigen::Matrix<double, 6, 1>::Zero();
+  };
+
+  Eigen::Matrix<double, 6, 1> fast_limit_values(const core::Vector3<double>& fast) const {
+    const auto& lim = f_.model().limits();
+    const int roles[3] = {core::kDeltaA, core::kDeltaB, core::kDeltaP};
+    Eigen::Matrix<double, 6, 1> g;
+    for (int k = 0; k < 3; ++k) {
+      g(k) = fast(k) - lim.max(roles[k]);
+      g(3 + k) = lim.min(roles[k]) - fast(k);
+    }
+    return g;
+  }
+
+  const Evaluation& evaluate(const double* x, bool with_jacobian) {
     const SlowControl z = Eigen::Map<const SlowControl>(x);
-    const Residuals r = self->residuals(z);
-    const auto c = self->constraint_vector(r);
-    for (unsigned i = 0; i < m; ++i) result[i] = c(i);
-    if (grad) {
-      for (unsigned j = 0; j < n; ++j) {
+    Evaluation& e = evaluation_;
+    if (e.z == z && (e.has_jacobian || !with_jacobian)) return e;
+    if (e.z != z) {
+      const Residuals r = residuals(z);
+      e.z = z;
+      e.has_jacobian = false;
+      e.equalities = constraint_vector(r);
+      e.inequalities = fast_limit_values(r.fast_controls);
+      if (gradients_ == Gradients::kSecant) secant_update(e);
+      if (meets_conditions(r)) {
+        found_ = true;
+        found_z_ = z;
+        found_residuals_ = r;
+        opt_.force_stop();
+      }
+    }
+    if (with_jacobian && gradients_ == Gradients::kFiniteDifference) {
+      for (int j = 0; j < 4; ++j) {
         SlowControl zp = z;
         const double h = 1e-7 * (1.0 + std::abs(z(j)));
         zp(j) += h;
-        const auto cp = self->constraint_vector(self->residuals(zp));
-        for (unsigned i = 0; i < m; ++i) grad[i * n + j] = (cp(i) - c(i)) / h;
+        const Residuals rp = residuals(zp);
+        equality_jacobian_.col(j) = (constraint_vector(rp) - e.equalities) / h;
+        inequality_jacobian_.col(j) = (fast_limit_values(rp.fast_controls) - e.inequalities) / h;
       }
+      have_jacobian_ = true;
+    }
+    e.has_jacobian = with_jacobian;
+    return e;
+  }
+
+  // Broyden's update from the previous point SLSQP evaluated: the Jacobians change only
+  // along the step, just enough to reproduce the observed change of the conditions.
+  void secant_update(const Evaluation& e) {
+    if (previous_.z.allFinite()) {
+      const SlowControl dz = e.z - previous_.z;
+      const double dz2 = dz.squaredNorm();
+      if (dz2 > 1e-28) {
+        equality_jacobian_ +=
+            (e.equalities - previous_.equalities - equality_jacobian_ * dz) * dz.transpose() / dz2;
+        inequality_jacobian_ +=
+            (e.inequalities - previous_.inequalities - inequality_jacobian_ * dz) * dz.transpose() /
+            dz2;
+      }
+    }
+    previous_ = e;
+  }
+
+  // NLopt's gradient layout: grad[i * n + j] = d c_i / d x_j.
+  template <int M>
+  static void copy_out(const Eigen::Matrix<double, M, 1>& values,
+                       const Eigen::Matrix<double, M, 4>& jacobian, double* result, double* grad) {
+    for (int i = 0; i < M; ++i) result[i] = values(i);
+    if (grad) {
+      for (int i = 0; i < M; ++i)
+        for (int j = 0; j < 4; ++j) grad[i * 4 + j] = jacobian(i, j);
     }
   }
 
+  static void equalities(unsigned, double* result, unsigned, const double* x, double* grad,
+                         void* data) {
+    auto* self = static_cast<SlowProblem*>(data);
+    const Evaluation& e = self->evaluate(x, grad != nullptr);
+    copy_out<4>(e.equalities, self->equality_jacobian_, result, grad);
+  }
+
   // u_F_bar within limits: (u - max, min - u) <= 0 for delta_A, delta_B, delta_P.
-  static void fast_limits(unsigned m, double* result, unsigned n, const double* x, double* grad,
+  static void fast_limits(unsigned, double* result, unsigned, const double* x, double* grad,
                           void* data) {
     auto* self = static_cast<SlowProblem*>(data);
-    const auto& lim = self->f_.model().limits();
-    const SlowControl z = Eigen::Map<const SlowControl>(x);
-    const int roles[3] = {core::kDeltaA, core::kDeltaB, core::kDeltaP};
-    auto fill = [&](const core::Vector3<double>& fast, double* out) {
-      for (int k = 0; k < 3; ++k) {
-        out[k] = fast(k) - lim.max(roles[k]);
-        out[3 + k] = lim.min(roles[k]) - fast(k);
-      }
-    };
-    const core::Vector3<double> fast = self->quasi_steady(self->start_.velocity_I, z).fast_controls;
-    fill(fast, result);
-    if (grad) {
-      double plus[6];
-      for (unsigned j = 0; j < n; ++j) {
-        SlowControl zp = z;
-        const double h = 1e-7 * (1.0 + std::abs(z(j)));
-        zp(j) += h;
-        fill(self->quasi_steady(self->start_.velocity_I, zp).fast_controls, plus);
-        for (unsigned i = 0; i < m; ++i) grad[i * n + j] = (plus[i] - result[i]) / h;
-      }
-    }
+    const Evaluation& e = self->evaluate(x, grad != nullptr);
+    copy_out<6>(e.inequalities, self->inequality_jacobian_, result, grad);
   }
 
   sim::CountedDynamics<Model>& f_;
   TssOptions options_;
   Constraint constraint_;
   core::Control trim_control_;
-  nlopt::opt opt_;
+  NloptSlsqp opt_;
   SlowStart start_;
   core::Vector3<double> target_;
   SlowControl guess_;
   core::Vector3<double> fast_guess_;
   Eigen::PartialPivLU<core::Matrix3<double>> fast_jacobian_lu_;
+  Evaluation evaluation_, previous_;
+  Gradients gradients_ = Gradients::kFiniteDifference;
+  bool have_jacobian_ = false;  // the Jacobians below hold a previous interval's
+  Eigen::Matrix<double, 4, 4> equality_jacobian_ = Eigen::Matrix<double, 4, 4>::Zero();
+  Eigen::Matrix<double, 6, 4> inequality_jacobian_ = Eigen::Matrix<double, 6, 4>::Zero();
+  bool found_ = false;  // a point met the conditions; SLSQP was stopped there
+  SlowControl found_z_ = SlowControl::Zero();
+  Residuals found_residuals_;
   int evaluations_ = 0;
 };
 

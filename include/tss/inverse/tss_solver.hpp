@@ -52,7 +52,10 @@ class TssSolver {
         static_cast<int>(std::floor(desired_.duration_s() / options_.slow_step_s + 1e-9));
     const SlowControl z0(u0(core::kDeltaC), x0(core::kPhi), x0(core::kTheta), x0(core::kPsi));
     result.commands = CommandSpline(0.0, options_.slow_step_s, z0);
+    // Everything the loops append to is sized here: nothing allocates per interval.
+    result.commands.reserve(static_cast<std::size_t>(intervals) + 2);
     result.slow.reserve(intervals);
+    result.fast_controls.reserve(static_cast<std::size_t>(intervals) * options_.fast_intervals + 1);
     if (options_.drift_correction) {
       solve_interleaved(x0, u0, z0, intervals, result);
     } else {
@@ -99,9 +102,9 @@ class TssSolver {
           des1.position + detail::critically_damped(start.position_I - des0.position,
                                                     start.velocity_I - des0.velocity,
                                                     options_.drift_bandwidth_rad_s, dt);
-      const double c0 = cpu_seconds_now();
+      const double c0 = phase_seconds_now();
       const SlowSolution sol = slow.solve(start, target, guess);
-      result.stats.slow.cpu_seconds += cpu_seconds_now() - c0;
+      result.stats.slow.cpu_seconds += phase_seconds_now() - c0;
       result.stats.slow_evaluations += sol.iterations;
       result.slow.push_back(
           {t0, sol.z, sol.fast_controls_bar, sol.position_residual_m, sol.iterations});
@@ -119,18 +122,18 @@ class TssSolver {
       const double t0 = i * dt;
       SlowControl z_next = z_now;
       if (i + 1 < intervals) {
-        double c0 = cpu_seconds_now();
+        double c0 = phase_seconds_now();
         const SlowStart predicted =
             slow.predict_end({core::position_I(x), core::velocity_I(x)}, z_now);
-        result.stats.slow.cpu_seconds += cpu_seconds_now() - c0;
+        result.stats.slow.cpu_seconds += phase_seconds_now() - c0;
         if (!solve_interval(i + 1, predicted, z_now, z_next)) break;
         result.commands.push_node(0.5 * (z_now + z_next), (z_next - z_now) / dt);
       } else {
         result.commands.push_node(z_now, SlowControl::Zero());
       }
-      const double c0 = cpu_seconds_now();
+      const double c0 = phase_seconds_now();
       const bool fast_ok = fly_fast_intervals(fast, filter, t0, x, u_fast, result);
-      result.stats.fast.cpu_seconds += cpu_seconds_now() - c0;
+      result.stats.fast.cpu_seconds += phase_seconds_now() - c0;
       result.end_time_s = fast_ok ? t0 + dt : result.failure_time_s;
       if (!fast_ok) break;
       z_now = z_next;
@@ -145,7 +148,7 @@ class TssSolver {
     SlowProblem<Model> slow(slow_f, options_, constraint_, u0);
     const double dt = options_.slow_step_s;
     // 1. The whole slow solution on the ideal trajectory.
-    double c0 = cpu_seconds_now();
+    double c0 = phase_seconds_now();
     SlowControl z_prev = z0;
     std::vector<SlowControl> solutions;
     solutions.reserve(intervals);
@@ -171,11 +174,11 @@ class TssSolver {
       result.commands.push_node(0.5 * (a + b),
                                 i < solved ? SlowControl((b - a) / dt) : SlowControl::Zero());
     }
-    result.stats.slow.cpu_seconds = cpu_seconds_now() - c0;
+    result.stats.slow.cpu_seconds = phase_seconds_now() - c0;
     result.end_time_s = solved * dt;
 
     // 2. The fast problem along the slow solution: slow states from the ideal trajectory.
-    c0 = cpu_seconds_now();
+    c0 = phase_seconds_now();
     FastProblem<Model> fast(fast_f, options_);
     AttitudeFilter filter = make_filter(x0);
     core::State x = x0;
@@ -186,7 +189,7 @@ class TssSolver {
         break;
       }
     }
-    result.stats.fast.cpu_seconds = cpu_seconds_now() - c0;
+    result.stats.fast.cpu_seconds = phase_seconds_now() - c0;
     result.stats.slow.rhs_evaluations = slow_f.evaluations();
     result.stats.fast.rhs_evaluations = fast_f.evaluations();
   }

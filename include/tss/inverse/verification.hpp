@@ -1,25 +1,31 @@
 #pragma once
 // The verifying forward simulation every inverse method ends with: the full model flown
 // open loop from the initial state with the computed controls. It is what the CSV reports.
-#include <ctime>
+#include <chrono>
 
 #include "tss/inverse/result.hpp"
 #include "tss/sim/forward_simulation.hpp"
 
 namespace tss::inverse {
 
-inline double cpu_seconds_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+// Clock of the per-phase time split (slow, fast, verification): monotonic time, 30 ns a read
+// through the vDSO, where the process CPU clock is a 330 ns system call read hundreds of times
+// per solve. The solve is single-threaded, so the two agree unless the process is preempted;
+// the total CPU time of a run is measured with std::clock() by the caller.
+inline double phase_seconds_now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 
 template <typename Model>
 void verify(const Model& model, const core::State& x0, double step_s, sim::Integrator integrator,
             InverseResult& result) {
-  const double c0 = cpu_seconds_now();
+  const double c0 = phase_seconds_now();
   sim::SimulationOptions options;
   options.step_s = step_s;
   options.integrator = integrator;
   result.flown =
       sim::simulate(model, x0, computed_controls(result), 0.0, result.end_time_s, options);
-  result.stats.verification.cpu_seconds = cpu_seconds_now() - c0;
+  result.stats.verification.cpu_seconds = phase_seconds_now() - c0;
   result.stats.verification.rhs_evaluations = result.flown.rhs_evaluations;
 }
 

@@ -27,6 +27,10 @@ class PiecewiseConstantControl {
   PiecewiseConstantControl(std::vector<double> times, std::vector<core::Control> values)
       : times_(std::move(times)), values_(std::move(values)) {}
 
+  void reserve(std::size_t n) {
+    times_.reserve(n);
+    values_.reserve(n);
+  }
   void push_back(double t_start, const core::Control& u) {
     times_.push_back(t_start);
     values_.push_back(u);

@@ -17,6 +17,15 @@ struct HurdleHop {
   double hop_duration_s = 20.0;
   double altitude_m = 100.0;
   double duration_s = 30.0;
+
+  // The same shape flown `factor` times slower and longer (cost-scaling studies).
+  HurdleHop stretched(double factor) const {
+    HurdleHop h = *this;
+    h.start_s *= factor;
+    h.hop_duration_s *= factor;
+    h.duration_s *= factor;
+    return h;
+  }
 };
 
 // V = 30 m/s, R_E = scale * 50/(27 sqrt 3) (32 sin(2 pi tau/30) - 20 sin(4 pi tau/30)
