@@ -48,6 +48,7 @@ def main():
                          "real_time_factor": r["duration_s"] / cpu if cpu > 0 else float("inf"),
                          "lo_over_tss": ratio})
     out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
     with open(out / "timing.csv", "w") as f:
         f.write("maneuver,method,status,median_cpu_s,rhs_evaluations,duration_s,real_time_factor,lo_over_tss\n")
         for r in rows:

@@ -77,17 +77,23 @@ class LoSolver {
     core::State x = x0;
     core::Control u = u0, u_before = u0;
     NewtonJacobian<4> jacobian;  // carried from step to step, refreshed when it stalls
+    // Except for the integration method: its outputs at the end of one short step make the
+    // system ill-conditioned, and a carried Jacobian or an extrapolated start leaves
+    // tolerance-level chatter in the controls (8.3 sign changes/s on the slalom instead of
+    // 0.95), so each of its steps starts afresh from the last controls.
+    const bool carry_over = options_.delay_s > options_.step_s * (1.0 + 1e-9);
     for (int k = 0; k < steps; ++k) {
       const double t = k * options_.step_s;
       const auto des = desired_.at(t + options_.delay_s);
       // Linear extrapolation from the two previous steps starts Newton closer (as in the
       // fast problem).
-      const core::Control start = k > 0 ? core::Control(2.0 * u - u_before) : u;
+      const core::Control start = carry_over && k > 0 ? core::Control(2.0 * u - u_before) : u;
       const auto outcome = solve_newton<4>(
           [&](const core::Control& uk, bool) {
             return output_error(sim::rk4_steps(f, x, uk, h, look_ahead), des.position);
           },
           start, settings, jacobian);
+      if (!carry_over) jacobian.valid = false;
       result.stats.newton_iterations += outcome.iterations;
       const int violated = model_.limits().first_violation(outcome.x, 1e-9);
       if (outcome.status != core::SolverStatus::kConverged || violated >= 0) {
