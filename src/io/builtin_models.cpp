@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <mutex>
 
 #include "tss/io/input_error.hpp"
 #include "tss/io/model_file.hpp"
@@ -22,7 +24,15 @@ model::Helicopter load_builtin_model(const std::string& name) {
   if (std::find(names.begin(), names.end(), name) == names.end()) {
     throw InputError(name, 0, "unknown built-in model '" + name + "' (known: bo105, lynx, puma)");
   }
-  return load_model_file(data_directory() + "/models/" + name + ".yaml");
+  // Parsed once per file and process: every maneuver names one, and parsing the tables is most
+  // of the cost of reading a maneuver (the fuzzer reads thousands).
+  static std::mutex mutex;
+  static std::map<std::string, model::Helicopter> parsed;
+  const std::string path = data_directory() + "/models/" + name + ".yaml";
+  const std::lock_guard<std::mutex> lock(mutex);
+  const auto found = parsed.find(path);
+  if (found != parsed.end()) return found->second;
+  return parsed.emplace(path, load_model_file(path)).first->second;
 }
 
 }  // namespace tss::io
