@@ -2,6 +2,7 @@
 // and report contents.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "cli_fixtures.hpp"
@@ -150,4 +151,31 @@ TEST(Cli, InfeasibleManeuverExitsThreeAndKeepsPartialResults) {
   EXPECT_GT(t_fail, 1.0);
   const Csv csv = read_csv(r.dir / "tss_cli_infeasible.csv");
   EXPECT_NEAR(csv["t"].back(), t_fail, 1e-6);  // everything up to the failure, nothing after
+}
+
+// A `table` trajectory end to end: a straight 30 m/s flight with a smooth 10 m climb, given
+// as rows every 0.5 s. It must start in trim (the table's slope at t = 0, not a hover) and
+// track within a metre.
+TEST(Cli, TableTrajectoryFliesEndToEnd) {
+  const fs::path dir = fs::temp_directory_path() / "tss_cli_table_input";
+  fs::create_directories(dir);
+  {
+    std::ofstream table(dir / "climb.csv");
+    table << "t,R_N,R_E,R_D\n";
+    for (int k = 0; k <= 60; ++k) {
+      const double t = 0.5 * k, s = std::clamp((t - 5.0) / 20.0, 0.0, 1.0);
+      const double climb = s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);  // C2 smoothstep
+      table << t << ',' << 30.0 * t << ",0," << -100.0 - 10.0 * climb << '\n';
+    }
+  }
+  std::ofstream(dir / "climb.yaml") << "trajectory:\n  kind: table\n  file: climb.csv\n";
+  const CommandRun r = run("'" + (dir / "climb.yaml").string() + "' --report report.json", "table");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream report_file(r.dir / "report.json");
+  const auto report = nlohmann::json::parse(report_file);
+  EXPECT_LT(report["max_position_error_m"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(report["duration_s"].get<double>(), 30.0);
+  const Csv csv = read_csv(r.dir / "climb.csv");
+  EXPECT_NEAR(csv["V"].front(), 30.0, 1e-6);  // trimmed at the table's initial speed
+  EXPECT_NEAR(csv["R_D"].back(), -110.0, 0.5);
 }
