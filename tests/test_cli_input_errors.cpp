@@ -7,30 +7,15 @@
 #include <vector>
 
 #include "cli_fixtures.hpp"
+#include "maneuver_text.hpp"
 
 using namespace tss_test;
 
 namespace {
 
-// Line numbers below refer to this file.
-const char* kValid = R"(name: bad
-model:
-  builtin: bo105
-trajectory:
-  kind: expression
-  duration: 10
-  speed: "30"
-  east: "0"
-  down: "-100"
-solver:
-  slow_step: 0.25
-)";
-
+// Line numbers below refer to tss::test::kValidManeuver (maneuver_text.hpp).
 std::string with(const std::string& from, const std::string& to) {
-  std::string t = kValid;
-  const auto at = t.find(from);
-  return at == std::string::npos ? "replacement not found: " + from
-                                 : t.replace(at, from.size(), to);
+  return tss::test::valid_maneuver_with(from, to);
 }
 
 const char* kTableManeuver = "trajectory:\n  kind: table\n  file: path.csv\n";

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "maneuver_text.hpp"
 #include "tss/io/input_error.hpp"
 #include "tss/io/maneuver_file.hpp"
 #include "tss/io/model_file.hpp"
@@ -13,18 +14,7 @@ using namespace tss;
 
 namespace {
 
-const char* kValid = R"(name: test
-model:
-  builtin: bo105
-trajectory:
-  kind: expression
-  duration: 10
-  speed: "30"
-  east: "0"
-  down: "-100"
-solver:
-  slow_step: 0.25
-)";
+using test::kValidManeuver;
 
 std::string error_of(const std::string& text, const std::string& base = ".") {
   try {
@@ -36,10 +26,7 @@ std::string error_of(const std::string& text, const std::string& base = ".") {
 }
 
 std::string with(const std::string& from, const std::string& to) {
-  std::string t = kValid;
-  const auto at = t.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return at == std::string::npos ? t : t.replace(at, from.size(), to);
+  return test::valid_maneuver_with(from, to);
 }
 
 }  // namespace
@@ -58,7 +45,7 @@ TEST(ManeuverFile, ShippedManeuversLoadWithThePapersSteps) {
 }
 
 TEST(ManeuverFile, ValidExpressionFileParses) {
-  const io::Maneuver m = io::parse_maneuver(kValid, "m.yaml", ".");
+  const io::Maneuver m = io::parse_maneuver(kValidManeuver, "m.yaml", ".");
   EXPECT_EQ(m.name, "test");
   EXPECT_NEAR(m.trajectory->at(5.0).position(0), 150.0, 1e-9);
   EXPECT_EQ(m.constraint.kind, inverse::ExtraCondition::kSideslip);

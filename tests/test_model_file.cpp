@@ -113,7 +113,8 @@ TEST(ModelFile, MissingFileIsReported) {
     io::load_model_file("/nonexistent/heli.yaml");
     FAIL();
   } catch (const io::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/heli.yaml:0: cannot read model file: No such file"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "/nonexistent/heli.yaml:0: cannot read model file: No such file"),
               std::string::npos);
   }
 }

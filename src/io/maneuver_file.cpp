@@ -122,6 +122,14 @@ DesiredTrajectoryPtr expression_trajectory(const Context& c, const YAML::Node& t
                                                                duration);
 }
 
+// A file the maneuver names, relative to the maneuver's directory; a missing one is reported
+// at the naming line (problems inside it are reported in the file itself).
+std::string existing_file(const Context& c, const YAML::Node& node, const std::string& field) {
+  const std::string path = (std::filesystem::path(c.base_directory) / node.Scalar()).string();
+  if (!std::filesystem::exists(path)) c.r.fail(node, field + ": cannot open '" + path + "'");
+  return path;
+}
+
 // Longer maneuvers are refused rather than left to run for hours or exhaust memory.
 constexpr double kMaxDurationS = 3600.0;
 
@@ -137,10 +145,8 @@ void check_duration(const Context& c, const YAML::Node& tr, double duration) {
 
 DesiredTrajectoryPtr table_trajectory(const Context& c, const YAML::Node& tr, double& duration) {
   c.r.reject_unknown_keys(tr, {"kind", "duration", "file"}, "trajectory");
-  const YAML::Node file_node = c.r.require(tr, "file", "trajectory.file");
-  const std::string path = (std::filesystem::path(c.base_directory) / file_node.Scalar()).string();
-  if (!std::filesystem::exists(path))
-    c.r.fail(file_node, "trajectory.file: cannot open '" + path + "'");
+  const std::string path =
+      existing_file(c, c.r.require(tr, "file", "trajectory.file"), "trajectory.file");
   const TrajectoryTable table = read_trajectory_table(path);
   const auto& t = table.time_s;
   if (!tr["duration"]) duration = t.back();
@@ -228,11 +234,7 @@ void parse_model_section(const Context& c, const YAML::Node& node, Maneuver& m) 
   if (node["builtin"] && node["file"]) c.r.fail(node, "model: give builtin or file, not both");
   try {
     if (node["file"]) {
-      const std::string path =
-          (std::filesystem::path(c.base_directory) / node["file"].Scalar()).string();
-      if (!std::filesystem::exists(path))
-        c.r.fail(node["file"], "model.file: cannot open '" + path + "'");
-      m.helicopter = load_model_file(path);
+      m.helicopter = load_model_file(existing_file(c, node["file"], "model.file"));
     } else {
       const std::string name = node["builtin"] ? node["builtin"].Scalar() : "bo105";
       const auto names = builtin_model_names();

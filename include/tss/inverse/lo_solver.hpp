@@ -7,8 +7,8 @@
 //    outputs matched at the end of the step (delta_tau = delta_t).
 // Each step is a square 4x4 system solved by the shared Newton solver (inverse/newton.hpp)
 // with the same forward differences, Jacobian reuse, tolerances and RK4 as the two-timescale
-// method; a step
-// whose solution leaves the control limits is reported as saturation, not clamped.
+// method; a step whose solution leaves the control limits is reported as saturation, not
+// clamped.
 #include <cmath>
 #include <string>
 
@@ -88,12 +88,12 @@ class LoSolver {
       // Linear extrapolation from the two previous steps starts Newton closer (as in the
       // fast problem).
       const core::Control start = carry_over && k > 0 ? core::Control(2.0 * u - u_before) : u;
+      NewtonJacobian<4> this_step_only;
       const auto outcome = solve_newton<4>(
           [&](const core::Control& uk, bool) {
             return output_error(sim::rk4_steps(f, x, uk, h, look_ahead), des.position);
           },
-          start, settings, jacobian);
-      if (!carry_over) jacobian.valid = false;
+          start, settings, carry_over ? jacobian : this_step_only);
       result.stats.newton_iterations += outcome.iterations;
       const int violated = model_.limits().first_violation(outcome.x, 1e-9);
       if (outcome.status != core::SolverStatus::kConverged || violated >= 0) {
@@ -104,11 +104,9 @@ class LoSolver {
         result.end_time_s = t;
         if (result.status == core::SolverStatus::kSaturated) {
           result.failed_control = violated;
-          result.message = "control " + std::string(core::kControlNames[violated]) +
-                           " saturates at t = " + std::to_string(t) + " s: needs " +
-                           std::to_string(outcome.x(violated)) + ", limits [" +
-                           std::to_string(model_.limits().min(violated)) + ", " +
-                           std::to_string(model_.limits().max(violated)) + "]";
+          result.message =
+              saturation_message(t, violated, outcome.x(violated), model_.limits().min(violated),
+                                 model_.limits().max(violated));
         } else {
           result.message = "no convergence at t = " + std::to_string(t) + " s: output residual " +
                            std::to_string(outcome.residual.template lpNorm<Eigen::Infinity>()) +

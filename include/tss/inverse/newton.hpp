@@ -1,9 +1,8 @@
 #pragma once
 // Newton's method for the square systems of the inverse methods (fast problem, LO and
-// integration steps): forward-difference Jacobian, computed at the first iterate and reused
-// (chord iterations), optionally carried over from the previous solve. One implementation, so every
-// method shares the finite-difference scheme and the convergence test. Fixed-size: no heap
-// allocation.
+// integration steps): forward-difference Jacobian, Broyden-updated after each step and
+// optionally carried over from the previous solve. One implementation, so every method shares
+// the finite-difference scheme and the convergence test. Fixed-size: no heap allocation.
 #include <Eigen/Dense>
 #include <cmath>
 #include <utility>

@@ -13,6 +13,13 @@
 
 namespace tss::inverse {
 
+// The message of every method when a control leaves its limits: time, control, value, range.
+inline std::string saturation_message(double t, int role, double value, double lo, double hi) {
+  return "control " + std::string(core::kControlNames[role]) +
+         " saturates at t = " + std::to_string(t) + " s: needs " + std::to_string(value) +
+         ", limits [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+}
+
 struct SlowRecord {
   double t_start_s = 0.0;
   SlowControl z = SlowControl::Zero();      // (delta_C, phi, theta, psi)

@@ -82,10 +82,8 @@ class SlowProblem {
     const double lower[4] = {lim.min(core::kDeltaC), -kMaxTilt, -kMaxTilt, z_guess(3) - 3.0};
     const double upper[4] = {lim.max(core::kDeltaC), kMaxTilt, kMaxTilt, z_guess(3) + 3.0};
     opt_.set_bounds(lower, upper);
-    double z[4];
-    for (int i = 0; i < 4; ++i)
-      z[i] = std::clamp(z_guess(i), lower[i], upper[i]);  // NLopt
-                                                          // needs it
+    double z[4];  // NLopt rejects a start outside the bounds
+    for (int i = 0; i < 4; ++i) z[i] = std::clamp(z_guess(i), lower[i], upper[i]);
     SlowSolution sol;
     // Secant Jacobians from the previous interval first; forward differences if that stalls.
     found_ = false;
@@ -173,7 +171,6 @@ class SlowProblem {
     core::Vector3<double> end_position, end_velocity;
     double extra = 0.0;
     core::Vector3<double> fast_controls;
-    double collective = 0.0;
     trajectory::TrajectoryPoint point;
   };
 
@@ -200,11 +197,10 @@ class SlowProblem {
   }
 
   // A point that meets the conditions a thousand times tighter than the solution is judged by
-  // ends SLSQP's iterations: the system is square, so there is nothing left to
-  // optimise.
-  bool meets_conditions(const Residuals& r) const {
+  // ends SLSQP's iterations: the system is square, so there is nothing left to optimise.
+  bool meets_conditions(const Residuals& r, const SlowControl& z) const {
     return r.position.norm() <= 1e-3 * options_.position_tolerance_m && std::abs(r.extra) <= 1e-9 &&
-           violated(r.fast_controls, r.collective) < 0;
+           violated(r.fast_controls, z(0)) < 0;
   }
 
   void update_fast_jacobian(const SlowControl& z) {
@@ -228,7 +224,6 @@ class SlowProblem {
     Residuals r;
     const QuasiSteady q0 = quasi_steady(start_.velocity_I, z);
     r.fast_controls = q0.fast_controls;
-    r.collective = z(0);
     r.point.position = start_.position_I;
     r.point.velocity = start_.velocity_I;
     r.point.acceleration = q0.acceleration_I;
@@ -352,7 +347,7 @@ class SlowProblem {
       e.equalities = constraint_vector(r);
       e.inequalities = fast_limit_values(r.fast_controls);
       if (gradients_ == Gradients::kSecant) secant_update(e);
-      if (meets_conditions(r)) {
+      if (meets_conditions(r, z)) {
         found_ = true;
         found_z_ = z;
         found_residuals_ = r;

@@ -28,12 +28,6 @@ inline core::Vector3<double> critically_damped(const core::Vector3<double>& e0,
   return (e0 + (e_dot0 + w * e0) * tau) * std::exp(-w * tau);
 }
 
-inline std::string saturation_message(double t, int role, double value, double lo, double hi) {
-  return "control " + std::string(core::kControlNames[role]) +
-         " saturates at t = " + std::to_string(t) + " s: needs " + std::to_string(value) +
-         ", limits [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-}
-
 }  // namespace detail
 
 template <model::RotorcraftModel Model>
@@ -218,9 +212,8 @@ class TssSolver {
           const int role = fr.violated_control;
           const int idx = role == core::kDeltaA ? 0 : role == core::kDeltaB ? 1 : 2;
           result.failed_control = role;
-          result.message =
-              detail::saturation_message(tk, role, fr.fast_controls(idx), model_.limits().min(role),
-                                         model_.limits().max(role));
+          result.message = saturation_message(tk, role, fr.fast_controls(idx),
+                                              model_.limits().min(role), model_.limits().max(role));
         } else {
           result.message = "fast problem did not converge at t = " + std::to_string(tk) +
                            " s (attitude residual " + std::to_string(fr.residual_rad) + " rad)";
@@ -249,8 +242,8 @@ class TssSolver {
                            : role == core::kDeltaB ? sol.fast_controls_bar(1)
                                                    : sol.fast_controls_bar(2);
       result.failed_control = role;
-      result.message = detail::saturation_message(t0, role, value, model_.limits().min(role),
-                                                  model_.limits().max(role)) +
+      result.message = saturation_message(t0, role, value, model_.limits().min(role),
+                                          model_.limits().max(role)) +
                        " (slow problem: the trajectory is not flyable within the control limits)";
     } else {
       result.message = "slow problem did not converge at t = " + std::to_string(t0) +
