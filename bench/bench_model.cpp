@@ -1,7 +1,11 @@
-// Unit costs: one model derivative, one 30 s RK4 forward simulation at delta_eta = 1/32 s.
+// Unit costs: one model derivative, one 30 s RK4 forward simulation at delta_eta = 1/32 s,
+// and one read of each clock a solve could time its phases with.
 // Model and trim are built outside the timed loop.
 #include <benchmark/benchmark.h>
 
+#include <ctime>
+
+#include "tss/inverse/verification.hpp"
 #include "tss/io/model_file.hpp"
 #include "tss/model/trim.hpp"
 #include "tss/sim/forward_simulation.hpp"
@@ -42,5 +46,16 @@ static void BM_ForwardSimulation30sRk4(benchmark::State& state) {
   state.counters["rhs_evaluations"] = 4.0 * 30.0 * 32.0;
 }
 BENCHMARK(BM_ForwardSimulation30sRk4)->Unit(benchmark::kMicrosecond);
+
+// The two clocks a solve could time its phases with (inverse/verification.hpp).
+static void BM_PhaseClockRead(benchmark::State& s) {
+  for (auto _ : s) benchmark::DoNotOptimize(tss::inverse::phase_seconds_now());
+}
+BENCHMARK(BM_PhaseClockRead);
+
+static void BM_CpuClockRead(benchmark::State& s) {
+  for (auto _ : s) benchmark::DoNotOptimize(std::clock());
+}
+BENCHMARK(BM_CpuClockRead);
 
 BENCHMARK_MAIN();

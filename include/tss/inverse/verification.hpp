@@ -8,7 +8,7 @@
 
 namespace tss::inverse {
 
-// Clock of the per-phase time split (slow, fast, verification): monotonic time, 30 ns a read
+// Clock of the per-phase time split (slow, fast, verification): monotonic time, 38 ns a read
 // through the vDSO, where the process CPU clock is a 330 ns system call read hundreds of times
 // per solve. The solve is single-threaded, so the two agree unless the process is preempted;
 // the total CPU time of a run is measured with std::clock() by the caller.
