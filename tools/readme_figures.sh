@@ -14,3 +14,21 @@ trap 'rm -rf "$work"' EXIT
 "$python" tools/plot_run.py "$work/hop_tss.csv" "$work/hop_lo.csv" --label tss --label lo \
   --name hurdle_hop -o docs/figures
 "$python" tools/plot_run.py "$work/slalom_tss.csv" --label tss --name slalom -o docs/figures
+# The figures the README quotes about these plots.
+"$python" - "$work" <<'PY'
+import sys
+sys.path.insert(0, "tools")
+import plot_run
+d = sys.argv[1]
+tss, lo = plot_run.load_run(f"{d}/hop_tss.csv"), plot_run.load_run(f"{d}/hop_lo.csv")
+slalom = plot_run.load_run(f"{d}/slalom_tss.csv")
+def worst(a, b):
+    return max(abs(x - y) for x, y in zip(a, b))
+controls = [c + "_frac" for c in ("delta_A", "delta_B", "delta_C", "delta_P")]
+print(f"hurdle-hop: largest tss-lo control difference "
+      f"{max(worst(tss[c], lo[c]) for c in controls):.4f} of full range; altitude error "
+      f"tss {worst(tss['R_D'], tss['R_D_des']):.3f} m, lo {worst(lo['R_D'], lo['R_D_des']):.3f} m")
+print(f"slalom: bank {min(slalom['phi_deg']):.1f} to {max(slalom['phi_deg']):.1f} deg, pitch "
+      f"within {worst(slalom['theta_deg'], slalom['theta_cmd_deg']):.3f} deg of its command, "
+      f"altitude error {worst(slalom['R_D'], slalom['R_D_des']):.3f} m")
+PY
