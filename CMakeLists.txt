@@ -25,6 +25,9 @@ set(TSS_INPUT_SOURCES
 
 include(GNUInstallDirs)
 include(cmake/Warnings.cmake)
+# Where the shipped models live in an installed tree (the build tree links the same path
+# beside its executables to the source's data/, see below).
+set(TSS_DATA_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/tss_inverse")
 if(TSS_BUILD_FUZZERS)
   # The fuzz preset builds the harness alone (clang), without the solvers, the tests or the
   # dependencies only they need.
@@ -33,26 +36,46 @@ if(TSS_BUILD_FUZZERS)
 endif()
 include(cmake/Dependencies.cmake)
 
-# Where the shipped models live: the build tree for tests, the install tree for users.
-set(TSS_DATA_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/tss_inverse")
-
-add_library(tss_inverse
-  ${TSS_INPUT_SOURCES}
-  src/io/run_output.cpp
+# tss_inverse::core: the header-only numerical core (any model) and its compiled parts: the
+# NLopt and CVODE glue and the solvers instantiated for the shipped linear-aero model.
+# Eigen is its only public dependency; NLopt and SUNDIALS stay private.
+add_library(tss_inverse_core
+  src/numerics/slsqp.cpp
   src/inverse/instantiations.cpp
   src/sim/cvode_integrator.cpp)
-add_library(tss_inverse::tss_inverse ALIAS tss_inverse)
-target_include_directories(tss_inverse PUBLIC
+add_library(tss_inverse::core ALIAS tss_inverse_core)
+target_include_directories(tss_inverse_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(tss_inverse
-  PUBLIC Eigen3::Eigen NLopt::nlopt
-  PRIVATE yaml-cpp SUNDIALS::cvode SUNDIALS::nvecserial muparser::muparser nlohmann_json::nlohmann_json)
-target_compile_definitions(tss_inverse PRIVATE
-  TSS_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+target_link_libraries(tss_inverse_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE NLopt::nlopt SUNDIALS::cvode SUNDIALS::nvecserial)
+tss_set_warnings(tss_inverse_core)
+set_target_properties(tss_inverse_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME core)
+
+# tss_inverse::io: maneuver and model files, expressions, tables, CSV and JSON output.
+add_library(tss_inverse_io ${TSS_INPUT_SOURCES} src/io/run_output.cpp)
+add_library(tss_inverse::io ALIAS tss_inverse_io)
+target_link_libraries(tss_inverse_io
+  PUBLIC tss_inverse_core
+  PRIVATE yaml-cpp muparser::muparser nlohmann_json::nlohmann_json)
+target_compile_definitions(tss_inverse_io PRIVATE
   TSS_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/tss_inverse")
-tss_set_warnings(tss_inverse)
-set_target_properties(tss_inverse PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME tss_inverse)
+tss_set_warnings(tss_inverse_io)
+set_target_properties(tss_inverse_io PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME io)
+
+# tss_inverse::tss_inverse: both.
+add_library(tss_inverse INTERFACE)
+add_library(tss_inverse::tss_inverse ALIAS tss_inverse)
+target_link_libraries(tss_inverse INTERFACE tss_inverse_core tss_inverse_io)
+set_target_properties(tss_inverse PROPERTIES EXPORT_NAME tss_inverse)
+
+# The build tree mirrors an installed one for its executables (apps/X/exe, bench/exe): the
+# shipped data are found at ../share/tss_inverse from the executable's directory.
+foreach(dir share apps/share)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/${dir})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_BINARY_DIR}/${dir}/tss_inverse SYMBOLIC)
+endforeach()
 
 if(TSS_BUILD_APPS)
   add_subdirectory(apps/tss_inverse)

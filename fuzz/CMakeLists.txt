@@ -6,16 +6,14 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
-find_package(NLopt REQUIRED)
 find_package(muparser REQUIRED)
 
 add_executable(fuzz_maneuver_file fuzz_maneuver_file.cpp ${TSS_INPUT_SOURCES})
 target_include_directories(fuzz_maneuver_file PRIVATE ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(fuzz_maneuver_file PRIVATE Eigen3::Eigen NLopt::nlopt yaml-cpp
-                                                 muparser::muparser)
+target_link_libraries(fuzz_maneuver_file PRIVATE Eigen3::Eigen yaml-cpp muparser::muparser)
 target_compile_definitions(fuzz_maneuver_file PRIVATE
   TSS_NO_EXTERN_TEMPLATES
-  TSS_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  TSS_FUZZ_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   TSS_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/tss_inverse"
   TSS_FUZZ_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/inputs")
 target_compile_options(fuzz_maneuver_file PRIVATE -fsanitize=fuzzer,address,undefined

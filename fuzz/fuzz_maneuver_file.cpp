@@ -8,6 +8,12 @@
 
 #include "tss/io/input_error.hpp"
 #include "tss/io/maneuver_file.hpp"
+#include "tss/io/model_file.hpp"
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  tss::io::set_data_directory(TSS_FUZZ_DATA_DIR);  // the shipped models of this source tree
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -59,7 +59,7 @@ TEST(LinearAnalysis, Bo105At60ktHasFiniteConjugateZerosAndThePolesOfTheLinearisa
   const auto m = model::make_model(test::helicopter("bo105"), core::knots_to_mps(60.0));
   const auto a =
       analysis::analyze_trim(m, model::TrimRequest{.speed_mps = core::knots_to_mps(60.0)},
-                             inverse::ExtraCondition::kSideslip);
+                             core::ExtraCondition::kSideslip);
   ASSERT_EQ(a.trim.status, core::SolverStatus::kConverged);
   ASSERT_FALSE(a.zeros.empty());
   for (const auto& z : a.zeros) {
@@ -76,7 +76,8 @@ TEST(LinearAnalysis, Bo105At60ktHasFiniteConjugateZerosAndThePolesOfTheLinearisa
   ASSERT_EQ(a.poles.size(), 12u);
   for (int i = 0; i < 12; ++i) {
     const bool found = std::any_of(a.poles.begin(), a.poles.end(), [&](const analysis::Mode& p) {
-      return std::abs(p.value - eig(i)) < 1e-9;
+      return std::abs(p.value - eig(i)) < 1e-9 ||
+             (p.is_zero && std::abs(eig(i)) < analysis::kZeroPoleMagnitude);
     });
     EXPECT_TRUE(found) << eig(i);
   }

@@ -36,10 +36,10 @@ TEST(ManeuverFile, ShippedManeuversLoadWithThePapersSteps) {
        std::filesystem::directory_iterator(io::data_directory() + "/maneuvers")) {
     if (entry.path().extension() != ".yaml") continue;
     const io::Maneuver m = io::load_maneuver_file(entry.path().string());
-    EXPECT_EQ(m.tss.slow_step_s, 0.25) << entry.path();
-    EXPECT_EQ(m.tss.fast_step_s(), 1.0 / 16.0);
-    EXPECT_EQ(m.tss.integration_step_s, 1.0 / 32.0);
-    EXPECT_TRUE(m.tss.drift_correction);
+    EXPECT_EQ(m.solver.tss.slow_step_s, 0.25) << entry.path();
+    EXPECT_EQ(m.solver.tss.fast_step_s(), 1.0 / 16.0);
+    EXPECT_EQ(m.solver.tss.integration_step_s, 1.0 / 32.0);
+    EXPECT_TRUE(m.solver.tss.drift_correction);
     EXPECT_GT(m.trajectory->duration_s(), 10.0);
   }
 }

@@ -34,7 +34,7 @@ TEST_P(TrimAtTable, ReproducesTheTabulatedTrim) {
     const core::State expected = model::reference_state(fc);
     model::TrimRequest req = level(fc.speed_mps);
     req.track_rad = std::atan2(expected(core::kVE), expected(core::kVN));
-    const auto result = model::trim(m, req, guess);
+    const auto result = model::trim(m, req, model::trim_guess_of(guess));
     ASSERT_EQ(result.status, core::SolverStatus::kConverged) << result.message;
     EXPECT_NEAR(result.state(core::kPhi), fc.phi_rad, 1e-9);
     EXPECT_NEAR(result.state(core::kTheta), fc.theta_rad, 1e-9);

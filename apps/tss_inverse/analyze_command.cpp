@@ -18,7 +18,8 @@ nlohmann::json modes_json(const std::vector<analysis::Mode>& modes) {
   for (const auto& m : modes) {
     list.push_back({{"real", m.value.real()},
                     {"imag", m.value.imag()},
-                    {"damping", m.damping},
+                    {"zero", m.is_zero},
+                    {"damping", m.is_zero ? nlohmann::json(nullptr) : nlohmann::json(m.damping)},
                     {"frequency_rad_s", m.frequency_rad_s},
                     {"period_s", std::isinf(m.period_s) ? nlohmann::json(nullptr)
                                                         : nlohmann::json(m.period_s)}});
@@ -29,6 +30,11 @@ nlohmann::json modes_json(const std::vector<analysis::Mode>& modes) {
 void print_modes(const char* title, const std::vector<analysis::Mode>& modes) {
   std::printf("%s:\n", title);
   for (const auto& m : modes) {
+    if (m.is_zero) {  // an integrator: no damping or period to speak of
+      std::printf("  %10.4f %+10.4fi   (zero: |s| < %.0e)\n", 0.0, 0.0,
+                  analysis::kZeroPoleMagnitude);
+      continue;
+    }
     std::printf("  %10.4f %+10.4fi   damping %7.3f", m.value.real(), m.value.imag(), m.damping);
     if (!std::isinf(m.period_s)) std::printf("   period %7.2f s", m.period_s);
     std::printf("\n");

@@ -9,10 +9,7 @@
 #include <filesystem>
 #include <string>
 
-#include "tss/inverse/initial_condition.hpp"
-#include "tss/inverse/lo_solver.hpp"
-#include "tss/inverse/metrics.hpp"
-#include "tss/inverse/tss_solver.hpp"
+#include "tss/inverse/compiled_models.hpp"
 #include "tss/io/input_error.hpp"
 #include "tss/io/maneuver_file.hpp"
 #include "tss/io/run_output.hpp"
@@ -80,64 +77,34 @@ int run_command(int argc, char** argv) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kInvalidInput;
   }
-  if (method == "tss") m.method = io::Method::kTss;
-  if (method == "lo") m.method = io::Method::kLo;
-  if (method == "integration") m.method = io::Method::kIntegration;
-  if (drift) m.tss.drift_correction = true;
-  if (no_drift) m.tss.drift_correction = false;
-  inverse::LoOptions lo;
-  lo.step_s = m.tss.fast_step_s();
-  lo.integration_step_s = m.tss.integration_step_s;
-  lo.delay_s = m.method == io::Method::kIntegration ? lo.step_s : m.lo_delay_s;
-  lo.verification_integrator = m.tss.verification_integrator;
-  if (std::string why; m.method != io::Method::kTss && !lo.is_valid(&why)) {
-    std::fprintf(stderr, "error: %s:0: solver: %s\n", maneuver_path.c_str(), why.c_str());
+  if (method == "tss") m.solver.method = inverse::Method::kTss;
+  if (method == "lo") m.solver.method = inverse::Method::kLo;
+  if (method == "integration") m.solver.method = inverse::Method::kIntegration;
+  if (drift) m.solver.tss.drift_correction = true;
+  if (no_drift) m.solver.tss.drift_correction = false;
+  if (std::string why;
+      !m.solver.is_valid(&why)) {  // --method lo with a delay the file did not check
+    std::fprintf(stderr, "error: %s:1: solver.lo_delay: %s\n", maneuver_path.c_str(), why.c_str());
     return kInvalidInput;
   }
   if (csv_path.empty()) csv_path = m.csv_path.empty() ? m.stem + ".csv" : m.csv_path;
 
   const std::clock_t c0 = std::clock();
-  const double trim_speed =
-      m.trim_speed_mps >= 0.0 ? m.trim_speed_mps : m.trajectory->at(0.0).velocity.norm();
-  model::LinearAeroModel model = [&] {
-    try {
-      return model::make_model(m.helicopter, trim_speed, m.selection);
-    } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "error: %s:0: model.trim_speed: %s\n", maneuver_path.c_str(), e.what());
-      std::exit(kInvalidInput);
-    }
-  }();
-  const model::TrimResult trim = inverse::initial_trim(model, *m.trajectory);
-  if (trim.status != core::SolverStatus::kConverged) {
-    std::fprintf(stderr, "error: %s: initial trim failed: %s\n", maneuver_path.c_str(),
-                 trim.message.c_str());
-    return kInverseFailed;
-  }
-  inverse::Constraint constraint = m.constraint;
+  const model::LinearAeroModel model = io::make_model(m);
   ProgressBar progress(!quiet && isatty(STDERR_FILENO));
-  inverse::InverseResult result;
-  try {
-    if (m.method == io::Method::kTss) {
-      inverse::TssSolver solver(model, *m.trajectory, constraint, m.tss);
-      solver.set_progress(progress.callback());
-      result = solver.solve(trim.state, trim.control);
-    } else {
-      inverse::LoSolver solver(model, *m.trajectory, constraint, lo);
-      solver.set_progress(progress.callback());
-      result = solver.solve(trim.state, trim.control);
-    }
-  } catch (const std::exception& e) {  // out of memory and the like: no result to write
-    progress.finish();
-    std::fprintf(stderr, "error: %s: inverse simulation aborted: %s\n", maneuver_path.c_str(),
-                 e.what());
-    return kInverseFailed;
-  }
+  m.solver.progress = progress.callback();
+  const inverse::InverseResult result =
+      inverse::solve(model, *m.trajectory, m.constraint, m.solver);
   progress.finish();
-  const inverse::RunMetrics metrics =
-      inverse::compute_metrics(result, *m.trajectory, model.limits(), m.tss.fast_step_s());
   const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  if (result.status == core::SolverStatus::kInvalidInput ||
+      result.status == core::SolverStatus::kTrimFailed ||
+      result.status == core::SolverStatus::kAborted) {  // nothing was flown: nothing to write
+    std::fprintf(stderr, "error: %s: %s\n", maneuver_path.c_str(), result.message.c_str());
+    return result.status == core::SolverStatus::kInvalidInput ? kInvalidInput : kInverseFailed;
+  }
 
-  const io::RunDescription run{&m, &model, &result, &metrics, cpu};
+  const io::RunDescription run{&m, model.name(), &model.limits(), &result, cpu};
   try {
     io::write_csv(csv_path, run);
     if (!report_path.empty()) io::write_report(report_path, run);

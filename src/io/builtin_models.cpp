@@ -1,4 +1,6 @@
 // Shipped models and where the data directory is.
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -10,12 +12,42 @@
 
 namespace tss::io {
 
+namespace {
+std::mutex& data_mutex() {
+  static std::mutex m;
+  return m;
+}
+std::string& data_override() {
+  static std::string dir;
+  return dir;
+}
+
+// share/tss_inverse beside the running executable's bin/ (an installed tree, or the build
+// tree, where CMake links it to the source's data/).
+std::string next_to_executable() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return "";
+  const fs::path dir = exe.parent_path().parent_path() / "share" / "tss_inverse";
+  return fs::exists(dir / "models", ec) ? dir.string() : "";
+}
+}  // namespace
+
 std::vector<std::string> builtin_model_names() { return {"bo105", "lynx", "puma"}; }
 
+void set_data_directory(const std::string& directory) {
+  const std::lock_guard<std::mutex> lock(data_mutex());
+  data_override() = directory;
+}
+
 std::string data_directory() {
-  namespace fs = std::filesystem;
+  {
+    const std::lock_guard<std::mutex> lock(data_mutex());
+    if (!data_override().empty()) return data_override();
+  }
   if (const char* env = std::getenv("TSS_DATA_DIR"); env && *env) return env;
-  if (fs::exists(fs::path(TSS_SOURCE_DATA_DIR) / "models")) return TSS_SOURCE_DATA_DIR;
+  if (std::string beside = next_to_executable(); !beside.empty()) return beside;
   return TSS_INSTALLED_DATA_DIR;
 }
 

@@ -18,16 +18,12 @@
 
 namespace tss::io {
 
-const char* to_string(Method m) {
-  switch (m) {
-    case Method::kTss:
-      return "tss";
-    case Method::kLo:
-      return "lo";
-    case Method::kIntegration:
-      return "integration";
-  }
-  return "?";
+double Maneuver::aerodynamics_speed_mps() const {
+  return trim_speed_mps >= 0.0 ? trim_speed_mps : trajectory->at(0.0).velocity.norm();
+}
+
+model::LinearAeroModel make_model(const Maneuver& m) {
+  return model::make_model(m.helicopter, m.aerodynamics_speed_mps(), m.selection);
 }
 
 namespace {
@@ -264,17 +260,18 @@ void parse_solver_section(const Context& c, const YAML::Node& s, Maneuver& m) {
       s,
       {"method", "slow_step", "fast_intervals", "integration_step", "lo_delay", "drift_correction",
        "drift_bandwidth", "predictor", "neglect_fast_control_forces", "attitude_filter_frequency",
-       "attitude_filter_damping", "fast_rate_time", "integrator"},
+       "attitude_filter_damping", "attitude_filter_lead", "fast_rate_time", "integrator",
+       "jacobian_update"},
       "solver");
-  auto& o = m.tss;
+  auto& o = m.solver.tss;
   if (s["method"]) {
     const std::string method = s["method"].Scalar();
     if (method == "tss")
-      m.method = Method::kTss;
+      m.solver.method = Method::kTss;
     else if (method == "lo")
-      m.method = Method::kLo;
+      m.solver.method = Method::kLo;
     else if (method == "integration")
-      m.method = Method::kIntegration;
+      m.solver.method = Method::kIntegration;
     else
       c.r.fail(s["method"], "solver.method: expected tss, lo or integration, got '" + method + "'");
   }
@@ -289,7 +286,7 @@ void parse_solver_section(const Context& c, const YAML::Node& s, Maneuver& m) {
   }
   o.integration_step_s =
       optional_positive(c, s, "integration_step", "solver.integration_step", o.integration_step_s);
-  m.lo_delay_s = optional_positive(c, s, "lo_delay", "solver.lo_delay", m.lo_delay_s);
+  m.solver.lo_delay_s = optional_positive(c, s, "lo_delay", "solver.lo_delay", m.solver.lo_delay_s);
   o.drift_correction =
       optional_bool(c, s, "drift_correction", "solver.drift_correction", o.drift_correction);
   o.drift_bandwidth_rad_s =
@@ -302,6 +299,18 @@ void parse_solver_section(const Context& c, const YAML::Node& s, Maneuver& m) {
                         o.attitude_filter_frequency_rad_s);
   o.attitude_filter_damping = optional_positive(
       c, s, "attitude_filter_damping", "solver.attitude_filter_damping", o.attitude_filter_damping);
+  o.attitude_filter_lead = optional_bool(c, s, "attitude_filter_lead",
+                                         "solver.attitude_filter_lead", o.attitude_filter_lead);
+  if (s["jacobian_update"]) {
+    const std::string j = s["jacobian_update"].Scalar();
+    if (j == "carried")
+      o.jacobian_update = numerics::JacobianUpdate::kCarried;
+    else if (j == "fresh")
+      o.jacobian_update = numerics::JacobianUpdate::kFresh;
+    else
+      c.r.fail(s["jacobian_update"],
+               "solver.jacobian_update: expected carried or fresh, got '" + j + "'");
+  }
   if (s["fast_rate_time"]) {
     o.fast_rate_time_s = c.r.number(s["fast_rate_time"], "solver.fast_rate_time");
     if (o.fast_rate_time_s < 0.0)
@@ -397,14 +406,34 @@ Maneuver parse_maneuver_document(const std::string& yaml_text, const std::string
   if (root["solver"]) parse_solver_section(c, root["solver"], m);
   // Memory and time grow with the number of RK4 steps; refuse what would not finish.
   constexpr double kMaxIntegrationSteps = 1e6;
-  if (duration / m.tss.integration_step_s > kMaxIntegrationSteps) {
+  if (duration / m.solver.tss.integration_step_s > kMaxIntegrationSteps) {
     const YAML::Node solver = root["solver"];
     const YAML::Node at = solver && solver["integration_step"] ? solver["integration_step"]
                           : solver                             ? solver
                                                                : root;
-    c.r.fail(at, "solver.integration_step: " + detail::number_text(m.tss.integration_step_s) +
-                     " s makes " + detail::number_text(duration / m.tss.integration_step_s) +
-                     " RK4 steps over the maneuver (at most 10^6)");
+    c.r.fail(at,
+             "solver.integration_step: " + detail::number_text(m.solver.tss.integration_step_s) +
+                 " s makes " + detail::number_text(duration / m.solver.tss.integration_step_s) +
+                 " RK4 steps over the maneuver (at most 10^6)");
+  }
+  if (std::string why; !m.solver.is_valid(&why)) {
+    // The look-ahead must be a whole number of integration steps (LO only).
+    const YAML::Node solver = root["solver"];
+    const YAML::Node at = solver && solver["lo_delay"] ? solver["lo_delay"]
+                          : solver                     ? solver
+                                                       : root;
+    c.r.fail(at, "solver.lo_delay: " + detail::number_text(m.solver.lo_delay_s) +
+                     " s must be a multiple of solver.integration_step = " +
+                     detail::number_text(m.solver.tss.integration_step_s) +
+                     " s and at least delta_t (" + why + ")");
+  }
+  try {  // the aerodynamics must exist at the trim speed (interpolation stays in the tables)
+    model::select_condition(m.helicopter, m.aerodynamics_speed_mps(), m.selection);
+  } catch (const std::invalid_argument& e) {
+    const YAML::Node at = model_node["trim_speed"] ? model_node["trim_speed"]
+                          : root["model"]          ? root["model"]
+                                                   : root;
+    c.r.fail(at, std::string("model.trim_speed: ") + e.what());
   }
   if (root["output"]) {
     c.r.reject_unknown_keys(root["output"], {"csv"}, "output");

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "tss/core/units.hpp"
+#include "tss/inverse/summary.hpp"
 #include "tss/model/rigid_body.hpp"
 
 namespace tss::io {
@@ -17,16 +18,6 @@ std::ofstream open_for_writing(const std::string& path) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write '" + path + "'");
   return out;
-}
-
-const char* scheme(const Maneuver& m) {
-  if (m.method == Method::kLo) return "look-ahead";
-  if (m.method == Method::kIntegration) return "end of step";
-  return m.tss.drift_correction ? "drift-corrected" : "paper";
-}
-
-std::string status_name(const inverse::InverseResult& r) {
-  return r.ok() ? "ok" : std::string(core::to_string(r.status));
 }
 
 }  // namespace
@@ -50,12 +41,16 @@ void write_csv(const std::string& path, const RunDescription& run) {
   using namespace tss::core;
   std::ofstream out = open_for_writing(path);
   const auto& r = *run.result;
-  const auto& lim = run.model->limits();
+  const auto& lim = *run.limits;
   out << "t,R_N,R_E,R_D,R_N_des,R_E_des,R_D_des,V,beta_deg,phi_deg,theta_deg,psi_deg,"
          "p_deg_s,q_deg_s,r_deg_s,delta_A,delta_B,delta_C,delta_P,"
          "delta_A_frac,delta_B_frac,delta_C_frac,delta_P_frac,"
          "phi_cmd_deg,theta_cmd_deg,psi_cmd_deg,delta_A_bar,delta_B_bar,delta_P_bar,"
-         "position_error_m,delta_A_bar_frac,delta_B_bar_frac,delta_P_bar_frac\n";
+         "position_error_m,delta_A_bar_frac,delta_B_bar_frac,delta_P_bar_frac";
+  // A model's internal states (none for the linear-aero models) are appended after the
+  // contract's columns, so files of 12-state models keep the original layout.
+  for (int i = 0; i < r.flown.internal_size; ++i) out << ",x_internal_" << i;
+  out << '\n';
   constexpr int kControlDigits = 8;
   for (std::size_t k = 0; k < r.flown.time_s.size(); ++k) {
     const double t = r.flown.time_s[k];
@@ -66,8 +61,9 @@ void write_csv(const std::string& path, const RunDescription& run) {
     const inverse::SlowControl cmd = r.controls_piecewise_constant
                                          ? inverse::SlowControl::Constant(NAN)  // no commands in LO
                                          : r.commands.value(t);
-    const auto slow_index = std::min(static_cast<std::size_t>(t / run.maneuver->tss.slow_step_s),
-                                     r.slow.empty() ? 0 : r.slow.size() - 1);
+    const auto slow_index =
+        std::min(static_cast<std::size_t>(t / run.maneuver->solver.tss.slow_step_s),
+                 r.slow.empty() ? 0 : r.slow.size() - 1);
     const Vector3<double> bar =
         r.slow.empty() ? Vector3<double>::Constant(NAN) : r.slow[slow_index].fast_controls_bar;
     CsvRow row;
@@ -83,6 +79,7 @@ void write_csv(const std::string& path, const RunDescription& run) {
     row.add(lim.fraction(kDeltaA, bar(0)))
         .add(lim.fraction(kDeltaB, bar(1)))
         .add(lim.fraction(kDeltaP, bar(2)));
+    for (int i = 0; i < r.flown.internal_size; ++i) row.add(r.flown.internal(k, i), 9);
     out << row.text() << '\n';
   }
   if (!out) throw std::runtime_error("error while writing '" + path + "'");
@@ -90,15 +87,15 @@ void write_csv(const std::string& path, const RunDescription& run) {
 
 void write_report(const std::string& path, const RunDescription& run) {
   const auto& r = *run.result;
-  const auto& m = *run.metrics;
+  const auto& m = r.metrics;
   const auto& s = r.stats;
   nlohmann::json j;
-  j["status"] = status_name(r);
+  j["status"] = inverse::status_name(r);
   j["message"] = r.message;
-  j["method"] = to_string(run.maneuver->method);
-  j["scheme"] = scheme(*run.maneuver);
+  j["method"] = inverse::to_string(r.method);
+  j["scheme"] = inverse::scheme_name(r);
   j["maneuver"] = run.maneuver->name;
-  j["model"] = run.model->name();
+  j["model"] = run.model_name;
   j["cpu_seconds"] = run.cpu_seconds_total;
   j["cpu_seconds_slow"] = s.slow.cpu_seconds;
   j["cpu_seconds_fast"] = s.fast.cpu_seconds;
@@ -122,23 +119,16 @@ void write_report(const std::string& path, const RunDescription& run) {
       std::isnan(r.failure_time_s) ? nlohmann::json(nullptr) : nlohmann::json(r.failure_time_s);
   j["end_time_s"] = r.end_time_s;
   j["duration_s"] = run.maneuver->trajectory->duration_s();
+  j["verification_ok"] = r.verification.ok;
+  j["verification_message"] = r.verification.message;
   std::ofstream out = open_for_writing(path);
   out << j.dump(2) << "\n";
   if (!out) throw std::runtime_error("error while writing '" + path + "'");
 }
 
 std::string summary_line(const RunDescription& run) {
-  const auto& r = *run.result;
-  char line[512];
-  std::snprintf(
-      line, sizeof line,
-      "%s (%s) %s on %s: %s; CPU %.4f s, %llu derivative evaluations; position error max %.3f m, "
-      "final %.3f m; saturated: %s",
-      to_string(run.maneuver->method), scheme(*run.maneuver), run.maneuver->name.c_str(),
-      run.model->name().c_str(), status_name(r).c_str(), run.cpu_seconds_total,
-      static_cast<unsigned long long>(r.stats.rhs_total()), run.metrics->max_position_error_m,
-      run.metrics->final_position_error_m, r.failed_control >= 0 ? "yes" : "no");
-  return line;
+  return inverse::summary_line(*run.result, run.maneuver->name, run.model_name,
+                               run.cpu_seconds_total);
 }
 
 }  // namespace tss::io

@@ -12,6 +12,7 @@
 namespace tss::sim {
 
 struct CvodeIntegrator::Impl {
+  int size = 0;
   Rhs rhs;
   CvodeOptions options;
   core::Control u = core::Control::Zero();
@@ -25,8 +26,7 @@ struct CvodeIntegrator::Impl {
 
   static int f(sunrealtype, N_Vector y_in, N_Vector ydot, void* user) {
     auto* self = static_cast<Impl*>(user);
-    const Eigen::Map<const core::State> x(N_VGetArrayPointer(y_in));
-    Eigen::Map<core::State>(N_VGetArrayPointer(ydot)) = self->rhs(core::State(x), self->u);
+    self->rhs(N_VGetArrayPointer(y_in), self->u, N_VGetArrayPointer(ydot));
     return 0;
   }
 
@@ -39,20 +39,22 @@ struct CvodeIntegrator::Impl {
   }
 };
 
-CvodeIntegrator::CvodeIntegrator(Rhs rhs, CvodeOptions options) : impl_(std::make_unique<Impl>()) {
+CvodeIntegrator::CvodeIntegrator(int size, Rhs rhs, CvodeOptions options)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->size = size;
   impl_->rhs = std::move(rhs);
   impl_->options = options;
   SUNContext_Create(nullptr, &impl_->context);
-  impl_->y = N_VNew_Serial(core::kStateSize, impl_->context);
-  impl_->jacobian = SUNDenseMatrix(core::kStateSize, core::kStateSize, impl_->context);
+  impl_->y = N_VNew_Serial(size, impl_->context);
+  impl_->jacobian = SUNDenseMatrix(size, size, impl_->context);
   impl_->solver = SUNLinSol_Dense(impl_->y, impl_->jacobian, impl_->context);
   impl_->memory = CVodeCreate(CV_BDF, impl_->context);
 }
 
 CvodeIntegrator::~CvodeIntegrator() = default;
 
-void CvodeIntegrator::reset(double t0, const core::State& x0) {
-  Eigen::Map<core::State>(N_VGetArrayPointer(impl_->y)) = x0;
+void CvodeIntegrator::reset(double t0, const double* x0) {
+  std::memcpy(N_VGetArrayPointer(impl_->y), x0, sizeof(double) * impl_->size);
   impl_->t = t0;
   if (!impl_->initialised) {
     CVodeInit(impl_->memory, &Impl::f, t0, impl_->y);
@@ -67,7 +69,7 @@ void CvodeIntegrator::reset(double t0, const core::State& x0) {
   }
 }
 
-bool CvodeIntegrator::advance(double t_end, const core::Control& u, core::State& x_out) {
+bool CvodeIntegrator::advance(double t_end, const core::Control& u, double* x_out) {
   // A control change is a discontinuity of the right-hand side: restart the multistep method.
   if (u != impl_->u) {
     impl_->u = u;
@@ -77,7 +79,7 @@ bool CvodeIntegrator::advance(double t_end, const core::Control& u, core::State&
   sunrealtype t_reached = impl_->t;
   const int flag = CVode(impl_->memory, t_end, impl_->y, &t_reached, CV_NORMAL);
   impl_->t = t_reached;
-  x_out = Eigen::Map<const core::State>(N_VGetArrayPointer(impl_->y));
+  std::memcpy(x_out, N_VGetArrayPointer(impl_->y), sizeof(double) * impl_->size);
   if (flag < 0) {
     message_ = std::string("CVODE failed: ") + CVodeGetReturnFlagName(flag);
     return false;

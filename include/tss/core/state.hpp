@@ -1,5 +1,8 @@
 #pragma once
-// State and control vectors of the 12-state rigid-body rotorcraft model (paper eq. 5).
+// State and control vectors. Every model's state starts with the 12 rigid-body entries of the
+// paper's eq. 5, in the order below; a model may append internal states of its own (rotor
+// flapping, inflow, actuators), so its state size is kStateSize or more (see
+// model/model_concept.hpp).
 #include <Eigen/Dense>
 #include <array>
 #include <cstddef>
@@ -22,15 +25,17 @@ enum StateIndex : int {
   kRN,
   kRE,
   kRD,
-  kStateSize
+  kStateSize  // the rigid-body states; a model's own size is Model::kStateSize >= this
 };
+inline constexpr int kRigidBodyStateSize = kStateSize;
 
 // u = (delta_A lateral cyclic, delta_B longitudinal cyclic, delta_C collective, delta_P
 // pedal), each in the model's native unit (blade pitch in rad for the Helisim models).
 enum ControlIndex : int { kDeltaA = 0, kDeltaB, kDeltaC, kDeltaP, kControlSize };
 
-template <typename Scalar>
-using StateVector = Eigen::Matrix<Scalar, kStateSize, 1>;
+// A state of N entries (12 rigid-body entries, then N - 12 internal ones).
+template <typename Scalar, int N = kStateSize>
+using StateVector = Eigen::Matrix<Scalar, N, 1>;
 template <typename Scalar>
 using ControlVector = Eigen::Matrix<Scalar, kControlSize, 1>;
 template <typename Scalar>

@@ -5,7 +5,11 @@
 // interval bounds. Its lag for a ramp is 2 zeta / omega_n; with `lead` the filter is fed the
 // command that far ahead, c(t + 2 zeta / omega_n), which removes that lag (past the last
 // computed node the command is extrapolated along its slope).
+#include <algorithm>
+#include <cmath>
+
 #include "tss/inverse/command_spline.hpp"
+#include "tss/numerics/rk4.hpp"
 
 namespace tss::inverse {
 
@@ -15,38 +19,30 @@ class AttitudeFilter {
       : wn_(omega_n_rad_s), zeta_(zeta), lead_s_(lead ? 2.0 * zeta / omega_n_rad_s : 0.0) {}
 
   void reset(const core::Vector3<double>& attitude_rad) {
-    y_ = attitude_rad;
-    y_dot_.setZero();
+    y_.head<3>() = attitude_rad;
+    y_.tail<3>().setZero();
   }
-  const core::Vector3<double>& attitude() const { return y_; }
-  const core::Vector3<double>& rate() const { return y_dot_; }
+  core::Vector3<double> attitude() const { return y_.head<3>(); }
+  core::Vector3<double> rate() const { return y_.tail<3>(); }
 
   // Advances from t0 to t1 with RK4 sub-steps no longer than 1/(4 omega_n).
   void advance(double t0, double t1, const CommandSpline& commands) {
     const int n = std::max(1, static_cast<int>(std::ceil((t1 - t0) * 4.0 * wn_)));
     const double h = (t1 - t0) / n;
-    auto accel = [&](double t, const core::Vector3<double>& y, const core::Vector3<double>& yd) {
+    auto flow = [&](double t, const FilterState& s) {
       const core::Vector3<double> c = commands.value(t + lead_s_).tail<3>();
-      return core::Vector3<double>(wn_ * wn_ * (c - y) - 2.0 * zeta_ * wn_ * yd);
+      FilterState ds;
+      ds.head<3>() = s.tail<3>();
+      ds.tail<3>() = wn_ * wn_ * (c - s.head<3>()) - 2.0 * zeta_ * wn_ * s.tail<3>();
+      return ds;
     };
-    for (int k = 0; k < n; ++k) {
-      const double t = t0 + k * h;
-      const core::Vector3<double> k1v = y_dot_, k1a = accel(t, y_, y_dot_);
-      const core::Vector3<double> k2v = y_dot_ + 0.5 * h * k1a;
-      const core::Vector3<double> k2a = accel(t + 0.5 * h, y_ + 0.5 * h * k1v, k2v);
-      const core::Vector3<double> k3v = y_dot_ + 0.5 * h * k2a;
-      const core::Vector3<double> k3a = accel(t + 0.5 * h, y_ + 0.5 * h * k2v, k3v);
-      const core::Vector3<double> k4v = y_dot_ + h * k3a;
-      const core::Vector3<double> k4a = accel(t + h, y_ + h * k3v, k4v);
-      y_ += (h / 6.0) * (k1v + 2 * k2v + 2 * k3v + k4v);
-      y_dot_ += (h / 6.0) * (k1a + 2 * k2a + 2 * k3a + k4a);
-    }
+    for (int k = 0; k < n; ++k) y_ = numerics::rk4_step(flow, t0 + k * h, y_, h);
   }
 
  private:
+  using FilterState = Eigen::Matrix<double, 6, 1>;  // (attitude, attitude rate)
   double wn_, zeta_, lead_s_;
-  core::Vector3<double> y_ = core::Vector3<double>::Zero();
-  core::Vector3<double> y_dot_ = core::Vector3<double>::Zero();
+  FilterState y_ = FilterState::Zero();
 };
 
 }  // namespace tss::inverse

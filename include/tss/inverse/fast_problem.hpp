@@ -1,26 +1,26 @@
 #pragma once
 // The fast (inner) problem of one sub-interval [t0, t0 + delta_t] (paper Sec. III): the fast
 // controls u_F = (delta_A, delta_B, delta_P), constant over delta_t, such that the attitude
-// at the end meets the filtered command. Newton's method with a forward-difference Jacobian
-// from short RK4 integrations of the model (step delta_eta), warm-started from the previous
-// sub-interval; the Jacobian is carried over from the previous sub-interval and recomputed
-// when a step stalls (inverse/newton.hpp).
-// Fixed-size types only: no heap allocation.
+// at the end meets the filtered command. Newton's method (numerics/newton.hpp) with a
+// forward-difference Jacobian from short RK4 integrations of the model (step delta_eta),
+// warm-started from the previous sub-interval; by default the Jacobian is carried over from
+// the previous sub-interval and recomputed when a step stalls. The model's internal states
+// ride along in the integrations. Fixed-size types only: no heap allocation.
 #include "tss/core/solver_status.hpp"
 #include "tss/inverse/command_spline.hpp"
-#include "tss/inverse/newton.hpp"
 #include "tss/inverse/options.hpp"
-#include "tss/model/linear_aero_model.hpp"
 #include "tss/model/model_concept.hpp"
+#include "tss/numerics/newton.hpp"
 #include "tss/sim/counted_dynamics.hpp"
 #include "tss/sim/rk4.hpp"
 
 namespace tss::inverse {
 
+template <int StateSize>
 struct FastResult {
   core::SolverStatus status = core::SolverStatus::kMaxIterations;
   core::Vector3<double> fast_controls = core::Vector3<double>::Zero();
-  core::State end_state = core::State::Zero();
+  core::StateVector<double, StateSize> end_state = core::StateVector<double, StateSize>::Zero();
   int iterations = 0;
   double residual_rad = 0.0;
   int violated_control = -1;  // role index when saturated
@@ -29,16 +29,19 @@ struct FastResult {
 template <model::RotorcraftModel Model>
 class FastProblem {
  public:
+  using State = model::StateOf<Model>;
+  using Result = FastResult<Model::kStateSize>;
+
   FastProblem(sim::CountedDynamics<Model>& dynamics, const TssOptions& options)
       : f_(dynamics), options_(options) {}
 
   // Full-model state at t0 + delta_t from x0 with fast controls u_F and the collective of
   // the command spline (held over each RK4 step at its mid-step value).
-  core::State integrate(const core::State& x0, double t0, const CommandSpline& commands,
-                        const core::Vector3<double>& fast) {
+  State integrate(const State& x0, double t0, const CommandSpline& commands,
+                  const core::Vector3<double>& fast) {
     const int n = options_.rk4_steps_per_fast_interval();
     const double h = options_.integration_step_s;
-    core::State x = x0;
+    State x = x0;
     for (int k = 0; k < n; ++k) {
       const double collective = commands.collective(t0 + (k + 0.5) * h);
       core::Control u;
@@ -48,23 +51,23 @@ class FastProblem {
     return x;
   }
 
-  FastResult solve(const core::State& x0, double t0, const CommandSpline& commands,
-                   const core::Vector3<double>& target_attitude,
-                   const core::Vector3<double>& target_rate,
-                   const core::Vector3<double>& fast_guess) {
-    FastResult result;
-    NewtonSettings settings;
+  Result solve(const State& x0, double t0, const CommandSpline& commands,
+               const core::Vector3<double>& target_attitude,
+               const core::Vector3<double>& target_rate, const core::Vector3<double>& fast_guess) {
+    Result result;
+    numerics::NewtonSettings settings;
     settings.max_iterations = options_.max_newton_iterations;
     settings.tolerance = options_.attitude_tolerance_rad;
-    core::State x_end;
+    settings.update = options_.jacobian_update;
+    State x_end;
     // Linear extrapolation from the two previous sub-intervals starts Newton closer.
     const core::Vector3<double> start =
         has_previous_ ? core::Vector3<double>(2.0 * fast_guess - previous_) : fast_guess;
     previous_ = fast_guess;
     has_previous_ = true;
-    const auto outcome = solve_newton<3>(
+    const auto outcome = numerics::solve_newton<3>(
         [&](const core::Vector3<double>& u, bool probe) {
-          const core::State x = integrate(x0, t0, commands, u);
+          const State x = integrate(x0, t0, commands, u);
           if (!probe) x_end = x;
           return residual(x, target_attitude, target_rate);
         },
@@ -86,7 +89,7 @@ class FastProblem {
   }
 
  private:
-  core::Vector3<double> residual(const core::State& x, const core::Vector3<double>& attitude,
+  core::Vector3<double> residual(const State& x, const core::Vector3<double>& attitude,
                                  const core::Vector3<double>& rate) const {
     const core::Vector3<double> euler = core::euler(x);
     if (options_.fast_rate_time_s == 0.0) return euler - attitude;
@@ -97,14 +100,9 @@ class FastProblem {
 
   sim::CountedDynamics<Model>& f_;
   const TssOptions& options_;
-  NewtonJacobian<3> jacobian_;  // carried from sub-interval to sub-interval
+  numerics::NewtonJacobian<3> jacobian_;  // carried from sub-interval to sub-interval
   core::Vector3<double> previous_ = core::Vector3<double>::Zero();  // solution before the guess
   bool has_previous_ = false;
 };
-
-// Compiled once in src/inverse/instantiations.cpp (TSS_NO_EXTERN_TEMPLATES: compile here).
-#ifndef TSS_NO_EXTERN_TEMPLATES
-extern template class FastProblem<model::LinearAeroModel>;
-#endif
 
 }  // namespace tss::inverse

@@ -5,47 +5,24 @@
 //    desired ones a look-ahead delta_tau = 0.5 s later with the controls held over it;
 //  - the classic integration method (Hess et al., Thomson and Bradley): the same with the
 //    outputs matched at the end of the step (delta_tau = delta_t).
-// Each step is a square 4x4 system solved by the shared Newton solver (inverse/newton.hpp)
+// Each step is a square 4x4 system solved by the shared Newton solver (numerics/newton.hpp)
 // with the same forward differences, Jacobian reuse, tolerances and RK4 as the two-timescale
 // method; a step whose solution leaves the control limits is reported as saturation, not
 // clamped.
 #include <cmath>
 #include <string>
 
-#include "tss/inverse/newton.hpp"
 #include "tss/inverse/options.hpp"
 #include "tss/inverse/result.hpp"
 #include "tss/inverse/verification.hpp"
-#include "tss/model/linear_aero_model.hpp"
 #include "tss/model/model_concept.hpp"
 #include "tss/model/rigid_body.hpp"
+#include "tss/numerics/newton.hpp"
 #include "tss/sim/counted_dynamics.hpp"
 #include "tss/sim/rk4.hpp"
 #include "tss/trajectory/desired_trajectory.hpp"
 
 namespace tss::inverse {
-
-struct LoOptions {
-  double step_s = 1.0 / 16.0;              // delta_t
-  double integration_step_s = 1.0 / 32.0;  // delta_eta
-  double delay_s = 0.5;                    // delta_tau; equal to step_s: integration method
-  double position_tolerance_m = 1e-6;      // Newton stop on the output residual (m, rad)
-  int max_newton_iterations = 20;
-  sim::Integrator verification_integrator = sim::Integrator::kRk4;
-
-  bool is_valid(std::string* why) const {
-    auto fail = [&](const std::string& m) {
-      if (why) *why = m;
-      return false;
-    };
-    const double steps = step_s / integration_step_s, look = delay_s / integration_step_s;
-    if (!(step_s > 0.0) || std::abs(steps - std::round(steps)) > 1e-9)
-      return fail("integration_step must divide the LO step");
-    if (!(delay_s >= step_s) || std::abs(look - std::round(look)) > 1e-9)
-      return fail("lo_delay must be a multiple of integration_step, at least one step");
-    return true;
-  }
-};
 
 template <model::RotorcraftModel Model>
 class LoSolver {
@@ -56,9 +33,20 @@ class LoSolver {
 
   void set_progress(ProgressCallback progress) { progress_ = std::move(progress); }
 
-  InverseResult solve(const core::State& x0, const core::Control& u0) {
+  using State = model::StateOf<Model>;
+
+  // x0, u0: the trimmed initial state (internal states included) and controls.
+  InverseResult solve(const State& x0, const core::Control& u0) {
     InverseResult result;
+    result.method =
+        options_.delay_s > options_.step_s * (1.0 + 1e-9) ? Method::kLo : Method::kIntegration;
     result.controls_piecewise_constant = true;
+    if (std::string why; !options_.is_valid(&why)) {
+      result.status = core::SolverStatus::kInvalidInput;
+      result.message = "invalid options: lo." + why;
+      return result;
+    }
+    result.fast_step_s = options_.step_s;
     const SlowControl z0(u0(core::kDeltaC), x0(core::kPhi), x0(core::kTheta), x0(core::kPsi));
     result.commands = CommandSpline(0.0, options_.step_s, z0);  // no attitude commands in LO
     sim::CountedDynamics<Model> f(model_);
@@ -69,14 +57,15 @@ class LoSolver {
         static_cast<int>(std::lround(options_.step_s / options_.integration_step_s));
     const double h = options_.integration_step_s;
     result.fast_controls.reserve(static_cast<std::size_t>(steps) + 1);  // no growth in the loop
-    NewtonSettings settings;
+    numerics::NewtonSettings settings;
     settings.max_iterations = options_.max_newton_iterations;
     settings.tolerance = options_.position_tolerance_m;
+    settings.update = options_.jacobian_update;
 
     const double c0 = phase_seconds_now();
-    core::State x = x0;
+    State x = x0;
     core::Control u = u0, u_before = u0;
-    NewtonJacobian<4> jacobian;  // carried from step to step, refreshed when it stalls
+    numerics::NewtonJacobian<4> jacobian;  // carried from step to step, refreshed when it stalls
     // Except for the integration method: its outputs at the end of one short step make the
     // system ill-conditioned, and a carried Jacobian or an extrapolated start leaves
     // tolerance-level chatter in the controls (8.3 sign changes/s on the slalom instead of
@@ -88,8 +77,8 @@ class LoSolver {
       // Linear extrapolation from the two previous steps starts Newton closer (as in the
       // fast problem).
       const core::Control start = carry_over && k > 0 ? core::Control(2.0 * u - u_before) : u;
-      NewtonJacobian<4> this_step_only;
-      const auto outcome = solve_newton<4>(
+      numerics::NewtonJacobian<4> this_step_only;
+      const auto outcome = numerics::solve_newton<4>(
           [&](const core::Control& uk, bool) {
             return output_error(sim::rk4_steps(f, x, uk, h, look_ahead), des.position);
           },
@@ -129,7 +118,7 @@ class LoSolver {
   }
 
  private:
-  Eigen::Matrix<double, 4, 1> output_error(const core::State& x,
+  Eigen::Matrix<double, 4, 1> output_error(const State& x,
                                            const core::Vector3<double>& R_des) const {
     Eigen::Matrix<double, 4, 1> e;
     e.head<3>() = core::position_I(x) - R_des;
@@ -147,10 +136,5 @@ class LoSolver {
   LoOptions options_;
   ProgressCallback progress_;
 };
-
-// Compiled once in src/inverse/instantiations.cpp (TSS_NO_EXTERN_TEMPLATES: compile here).
-#ifndef TSS_NO_EXTERN_TEMPLATES
-extern template class LoSolver<model::LinearAeroModel>;
-#endif
 
 }  // namespace tss::inverse

@@ -11,20 +11,7 @@
 
 namespace tss::inverse {
 
-struct RunMetrics {
-  double max_position_error_m = 0.0;
-  double final_position_error_m = 0.0;
-  core::Vector3<double> peak_rates_deg_s = core::Vector3<double>::Zero();
-  core::Vector3<double> final_rates_deg_s =
-      core::Vector3<double>::Zero();  // max |p|,|q|,|r| over the last 2 s
-  bool within_limits = true;
-  // Oscillation measure: sign changes per second of the control increment from one delta_t
-  // to the next, counting increments above 1e-4 of the control's range. A smooth control
-  // changes direction at its few extrema (well under 1/s); a step-to-step oscillation
-  // approaches 1/delta_t (16/s at the paper's steps).
-  std::array<double, core::kControlSize> sign_changes_per_s{};
-};
-
+// RunMetrics is declared in result.hpp (every result carries its own).
 inline RunMetrics compute_metrics(const InverseResult& run,
                                   const trajectory::DesiredTrajectory& desired,
                                   const model::ControlLimits& limits, double fast_step_s) {

@@ -1,14 +1,16 @@
 #pragma once
-// Options of the two-timescale solver: plain structs with the paper's defaults and a
-// validity check that says what is wrong (the YAML layer only fills these).
+// Options of the inverse methods: plain structs with the paper's defaults and a validity
+// check that names the field and says what is wrong (the YAML layer only fills these).
 #include <cmath>
 #include <string>
 
+#include "tss/core/extra_condition.hpp"
+#include "tss/numerics/newton.hpp"
 #include "tss/sim/forward_simulation.hpp"
 
 namespace tss::inverse {
 
-enum class ExtraCondition { kSideslip, kHeading };
+using core::ExtraCondition;
 enum class SlowPredictor { kCubicHelix, kRk4 };
 
 struct Constraint {
@@ -32,10 +34,23 @@ struct TssOptions {
   // Fast-problem output: attitude error + rate_time_s * Euler-rate error at the end of each
   // delta_t. 0 is the paper's pure end-attitude condition (see README: it rings at delta_t).
   double fast_rate_time_s = 0.1;
-  double position_tolerance_m = 1e-6;    // slow problem: |R(t_i) - R_target| after NLopt
+  double position_tolerance_m = 1e-6;  // slow problem: |R(t_i) - R_target| after NLopt
+  // Slow problem: |beta - beta_spec| or |psi - psi_spec| accepted after NLopt (rad). Looser
+  // than the position test: the extra condition is met to ~1e-9 rad in practice, and 1e-6
+  // rad of sideslip is 3e-5 m of lateral velocity at 30 m/s.
+  double extra_condition_tolerance_rad = 1e-6;
   double attitude_tolerance_rad = 1e-9;  // fast problem Newton
+  // Slow-problem bounds on roll and pitch (rad): the helicopter never tilts this far in the
+  // shipped maneuvers, and it keeps SLSQP away from eq. 4's singularity at 90 deg pitch.
+  double max_tilt_rad = 1.4;
+  // Slow-problem bound on the heading change within one slow interval (rad).
+  double max_heading_change_rad = 3.0;
   int max_slow_iterations = 200;
   int max_newton_iterations = 10;
+  // carried: Jacobians reused between sub-intervals with Broyden updates, secant Jacobians in
+  // the slow problem (the default); fresh: forward differences at every Newton iterate and
+  // every SLSQP point (the textbook method, for comparisons).
+  numerics::JacobianUpdate jacobian_update = numerics::JacobianUpdate::kCarried;
   sim::Integrator verification_integrator = sim::Integrator::kRk4;
 
   double fast_step_s() const { return slow_step_s / fast_intervals; }
@@ -49,23 +64,73 @@ struct TssOptions {
     return std::abs(ratio - std::round(ratio)) <= 1e-9 && ratio >= 1.0 - 1e-9 && ratio <= 1e6;
   }
 
+  // Field names in the messages are this struct's.
   bool is_valid(std::string* why) const {
     auto fail = [&](const std::string& m) {
       if (why) *why = m;
       return false;
     };
-    if (!(slow_step_s > 0.0) || !std::isfinite(slow_step_s))
-      return fail("slow_step must be positive");
+    auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
+    if (!positive(slow_step_s)) return fail("slow_step_s must be positive and finite");
     if (fast_intervals < 1) return fail("fast_intervals must be a positive integer");
-    if (!(integration_step_s > 0.0) || !std::isfinite(integration_step_s))
-      return fail("integration_step must be positive");
+    if (!positive(integration_step_s))
+      return fail("integration_step_s must be positive and finite");
     if (!integration_step_divides_fast_step())
-      return fail("integration_step must divide delta_t = slow_step / fast_intervals");
-    if (!(drift_bandwidth_rad_s > 0.0)) return fail("drift_bandwidth must be positive");
-    if (!(attitude_filter_frequency_rad_s > 0.0))
-      return fail("attitude filter frequency must be positive");
-    if (!(attitude_filter_damping > 0.0)) return fail("attitude filter damping must be positive");
-    if (!(fast_rate_time_s >= 0.0)) return fail("fast_rate_time must not be negative");
+      return fail(
+          "integration_step_s must divide slow_step_s / fast_intervals (at most 10^6 steps)");
+    if (!positive(drift_bandwidth_rad_s))
+      return fail("drift_bandwidth_rad_s must be positive and finite");
+    if (!positive(attitude_filter_frequency_rad_s))
+      return fail("attitude_filter_frequency_rad_s must be positive and finite");
+    if (!positive(attitude_filter_damping))
+      return fail("attitude_filter_damping must be positive and finite");
+    if (!(fast_rate_time_s >= 0.0) || !std::isfinite(fast_rate_time_s))
+      return fail("fast_rate_time_s must be finite and not negative");
+    if (!positive(position_tolerance_m)) return fail("position_tolerance_m must be positive");
+    if (!positive(extra_condition_tolerance_rad))
+      return fail("extra_condition_tolerance_rad must be positive");
+    if (!positive(attitude_tolerance_rad)) return fail("attitude_tolerance_rad must be positive");
+    if (!(max_tilt_rad > 0.0 && max_tilt_rad < 0.5 * M_PI))
+      return fail("max_tilt_rad must lie in (0, pi/2)");
+    if (!positive(max_heading_change_rad)) return fail("max_heading_change_rad must be positive");
+    if (max_slow_iterations < 1) return fail("max_slow_iterations must be at least 1");
+    if (max_newton_iterations < 1) return fail("max_newton_iterations must be at least 1");
+    return true;
+  }
+};
+
+// The single-timescale baselines (inverse/lo_solver.hpp).
+struct LoOptions {
+  double step_s = 1.0 / 16.0;              // delta_t
+  double integration_step_s = 1.0 / 32.0;  // delta_eta
+  double delay_s = 0.5;                    // delta_tau; equal to step_s: integration method
+  double position_tolerance_m = 1e-6;      // Newton stop on the output residual (m, rad)
+  int max_newton_iterations = 20;
+  // carried (default): Jacobian reused from step to step with Broyden updates; fresh: forward
+  // differences at every Newton iterate. The integration method always uses a per-step one.
+  numerics::JacobianUpdate jacobian_update = numerics::JacobianUpdate::kCarried;
+  sim::Integrator verification_integrator = sim::Integrator::kRk4;
+
+  // Field names in the messages are this struct's.
+  bool is_valid(std::string* why) const {
+    auto fail = [&](const std::string& m) {
+      if (why) *why = m;
+      return false;
+    };
+    auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
+    if (!positive(step_s)) return fail("step_s must be positive and finite");
+    if (!positive(integration_step_s))
+      return fail("integration_step_s must be positive and finite");
+    const double steps = step_s / integration_step_s, look = delay_s / integration_step_s;
+    if (std::abs(steps - std::round(steps)) > 1e-9 || steps > 1e6)
+      return fail("integration_step_s must divide step_s");
+    if (!positive(delay_s) || !(delay_s >= step_s - 1e-12) ||
+        std::abs(look - std::round(look)) > 1e-9 || look > 1e6)
+      return fail("delay_s must be a multiple of integration_step_s, at least step_s");
+    if (!positive(position_tolerance_m)) return fail("position_tolerance_m must be positive");
+    if (max_newton_iterations < 1) return fail("max_newton_iterations must be at least 1");
+    if (jacobian_update == numerics::JacobianUpdate::kFixed)
+      return fail("jacobian_update must be carried or fresh");
     return true;
   }
 };

@@ -1,6 +1,8 @@
 #pragma once
-// What an inverse simulation returns: status, the control histories, the verifying forward
-// simulation, and the cost split by phase.
+// What an inverse simulation returns: status and message, the control histories, the
+// verifying forward simulation and its outcome, the initial trim, figures of merit, and the
+// cost split by phase. One type for every method and every model.
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -9,9 +11,25 @@
 
 #include "tss/core/solver_status.hpp"
 #include "tss/inverse/command_spline.hpp"
+#include "tss/model/trim.hpp"
+#include "tss/sim/control_history.hpp"
 #include "tss/sim/forward_simulation.hpp"
 
 namespace tss::inverse {
+
+enum class Method { kTss, kLo, kIntegration };
+
+inline const char* to_string(Method m) {
+  switch (m) {
+    case Method::kTss:
+      return "tss";
+    case Method::kLo:
+      return "lo";
+    case Method::kIntegration:
+      return "integration";
+  }
+  return "?";
+}
 
 // The message of every method when a control leaves its limits: time, control, value, range.
 inline std::string saturation_message(double t, int role, double value, double lo, double hi) {
@@ -45,12 +63,39 @@ struct InverseStats {
   }
 };
 
+// Figures of merit of a run, computed from its verifying simulation (inverse/metrics.hpp).
+struct RunMetrics {
+  double max_position_error_m = 0.0;
+  double final_position_error_m = 0.0;
+  core::Vector3<double> peak_rates_deg_s = core::Vector3<double>::Zero();
+  core::Vector3<double> final_rates_deg_s =
+      core::Vector3<double>::Zero();  // max |p|,|q|,|r| over the last 2 s
+  bool within_limits = true;
+  // Oscillation measure: sign changes per second of the control increment from one delta_t
+  // to the next, counting increments above 1e-4 of the control's range. A smooth control
+  // changes direction at its few extrema (well under 1/s); a step-to-step oscillation
+  // approaches 1/delta_t (16/s at the paper's steps).
+  std::array<double, core::kControlSize> sign_changes_per_s{};
+};
+
+// The verifying forward simulation's outcome: the flight itself is InverseResult::flown.
+struct Verification {
+  bool ok = false;      // flown to end_time_s with finite states
+  std::string message;  // why not, with the time
+  sim::Integrator integrator = sim::Integrator::kRk4;
+};
+
 struct InverseResult {
   core::SolverStatus status = core::SolverStatus::kConverged;
   std::string message;
   double failure_time_s = std::numeric_limits<double>::quiet_NaN();
   int failed_control = -1;  // role index of a saturated control, or -1
   double end_time_s = 0.0;  // how far the controls were computed
+
+  Method method = Method::kTss;
+  bool drift_correction = true;    // the scheme of the two-timescale method
+  double fast_step_s = 0.0;        // delta_t of the control history
+  model::TrimResult initial_trim;  // rigid-body part of the trimmed initial state
 
   std::vector<SlowRecord> slow;
   CommandSpline commands;                       // C1 delta_C and attitude commands
@@ -59,9 +104,11 @@ struct InverseResult {
   // are no attitude commands.
   bool controls_piecewise_constant = false;
   sim::Trajectory flown;  // verifying forward simulation
+  Verification verification;
+  RunMetrics metrics;
   InverseStats stats;
 
-  bool ok() const { return status == core::SolverStatus::kConverged; }
+  bool ok() const { return status == core::SolverStatus::kConverged && verification.ok; }
 };
 
 // Called by the solvers as simulated time advances: (time done, total time), in s.

@@ -8,6 +8,7 @@
 //    problem, then the open-loop verifying simulation.
 // Both return open-loop control histories.
 #include <cmath>
+#include <string>
 
 #include "tss/inverse/attitude_filter.hpp"
 #include "tss/inverse/fast_problem.hpp"
@@ -33,15 +34,25 @@ inline core::Vector3<double> critically_damped(const core::Vector3<double>& e0,
 template <model::RotorcraftModel Model>
 class TssSolver {
  public:
+  using State = model::StateOf<Model>;
+
   TssSolver(const Model& model, const trajectory::DesiredTrajectory& desired,
             const Constraint& constraint, const TssOptions& options)
       : model_(model), desired_(desired), constraint_(constraint), options_(options) {}
 
-  // x0, u0: the trimmed initial state and controls.
   void set_progress(ProgressCallback progress) { progress_ = std::move(progress); }
 
-  InverseResult solve(const core::State& x0, const core::Control& u0) {
+  // x0, u0: the trimmed initial state (internal states included) and controls.
+  InverseResult solve(const State& x0, const core::Control& u0) {
     InverseResult result;
+    result.method = Method::kTss;
+    result.drift_correction = options_.drift_correction;
+    if (std::string why; !options_.is_valid(&why)) {
+      result.status = core::SolverStatus::kInvalidInput;
+      result.message = "invalid options: tss." + why;
+      return result;
+    }
+    result.fast_step_s = options_.fast_step_s();
     const int intervals =
         static_cast<int>(std::floor(desired_.duration_s() / options_.slow_step_s + 1e-9));
     const SlowControl z0(u0(core::kDeltaC), x0(core::kPhi), x0(core::kTheta), x0(core::kPsi));
@@ -63,7 +74,7 @@ class TssSolver {
  private:
   using Dynamics = sim::CountedDynamics<Model>;
 
-  AttitudeFilter make_filter(const core::State& x0) const {
+  AttitudeFilter make_filter(const State& x0) const {
     AttitudeFilter filter(options_.attitude_filter_frequency_rad_s,
                           options_.attitude_filter_damping, options_.attitude_filter_lead);
     filter.reset(core::euler(x0));
@@ -78,13 +89,13 @@ class TssSolver {
   // predicted at t_{i+1} from x(t_i) under z_i. That makes the C1 cubic through the interval
   // solutions available causally with the paper's centred nodes, (z_i + z_{i+1})/2 at
   // t_{i+1}, instead of lagging the commands by half an interval.
-  void solve_interleaved(const core::State& x0, const core::Control& u0, const SlowControl& z0,
+  void solve_interleaved(const State& x0, const core::Control& u0, const SlowControl& z0,
                          int intervals, InverseResult& result) {
     Dynamics slow_f(model_), fast_f(model_);
-    SlowProblem<Model> slow(slow_f, options_, constraint_, u0);
+    SlowProblem<Model> slow(slow_f, options_, constraint_, x0, u0);
     FastProblem<Model> fast(fast_f, options_);
     AttitudeFilter filter = make_filter(x0);
-    core::State x = x0;
+    State x = x0;
     core::Vector3<double> u_fast = fast_part(u0);
     const double dt = options_.slow_step_s;
 
@@ -136,10 +147,10 @@ class TssSolver {
     result.stats.fast.rhs_evaluations = fast_f.evaluations();
   }
 
-  void solve_paper_scheme(const core::State& x0, const core::Control& u0, const SlowControl& z0,
+  void solve_paper_scheme(const State& x0, const core::Control& u0, const SlowControl& z0,
                           int intervals, InverseResult& result) {
     Dynamics slow_f(model_), fast_f(model_);
-    SlowProblem<Model> slow(slow_f, options_, constraint_, u0);
+    SlowProblem<Model> slow(slow_f, options_, constraint_, x0, u0);
     const double dt = options_.slow_step_s;
     // 1. The whole slow solution on the ideal trajectory.
     double c0 = phase_seconds_now();
@@ -175,7 +186,7 @@ class TssSolver {
     c0 = phase_seconds_now();
     FastProblem<Model> fast(fast_f, options_);
     AttitudeFilter filter = make_filter(x0);
-    core::State x = x0;
+    State x = x0;
     core::Vector3<double> u_fast = fast_part(u0);
     for (int i = 0; i < solved; ++i) {
       if (!fly_fast_intervals(fast, filter, i * dt, x, u_fast, result, /*slow_from_ideal=*/true)) {
@@ -190,8 +201,8 @@ class TssSolver {
 
   // Fast problem over the N sub-intervals of the slow interval starting at t0. x and u_fast
   // carry over. Returns false (with the failure recorded) on saturation or divergence.
-  bool fly_fast_intervals(FastProblem<Model>& fast, AttitudeFilter& filter, double t0,
-                          core::State& x, core::Vector3<double>& u_fast, InverseResult& result,
+  bool fly_fast_intervals(FastProblem<Model>& fast, AttitudeFilter& filter, double t0, State& x,
+                          core::Vector3<double>& u_fast, InverseResult& result,
                           bool slow_from_ideal = false) {
     const double h = options_.fast_step_s();
     for (int k = 0; k < options_.fast_intervals; ++k) {
@@ -202,8 +213,7 @@ class TssSolver {
         core::position_I(x) = des.position;
       }
       filter.advance(tk, tk + h, result.commands);
-      const FastResult fr =
-          fast.solve(x, tk, result.commands, filter.attitude(), filter.rate(), u_fast);
+      const auto fr = fast.solve(x, tk, result.commands, filter.attitude(), filter.rate(), u_fast);
       result.stats.newton_iterations += fr.iterations;
       if (fr.status != core::SolverStatus::kConverged) {
         result.status = fr.status;
@@ -259,10 +269,5 @@ class TssSolver {
   TssOptions options_;
   ProgressCallback progress_;
 };
-
-// Compiled once in src/inverse/instantiations.cpp (TSS_NO_EXTERN_TEMPLATES: compile here).
-#ifndef TSS_NO_EXTERN_TEMPLATES
-extern template class TssSolver<model::LinearAeroModel>;
-#endif
 
 }  // namespace tss::inverse

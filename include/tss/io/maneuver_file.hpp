@@ -1,16 +1,17 @@
 #pragma once
-// Reading maneuver files (see ../shared/reference/maneuver-format.md and README): fills
-// plain structs; all numerical work happens elsewhere. Throws io::InputError naming the file,
-// line and field of the first problem.
+// Reading maneuver files (docs/maneuver-format.md): fills plain structs; all numerical work
+// happens elsewhere. Throws io::InputError naming the file, line and field of the first
+// problem.
 #include <string>
 
-#include "tss/inverse/options.hpp"
+#include "tss/inverse/solve_options.hpp"
 #include "tss/model/helicopter.hpp"
+#include "tss/model/linear_aero_model.hpp"
 #include "tss/trajectory/desired_trajectory.hpp"
 
 namespace tss::io {
 
-enum class Method { kTss, kLo, kIntegration };
+using inverse::Method;
 
 struct Maneuver {
   std::string file;
@@ -21,16 +22,22 @@ struct Maneuver {
   model::ConditionSelection selection = model::ConditionSelection::kNearest;
   trajectory::DesiredTrajectoryPtr trajectory;
   inverse::Constraint constraint;
-  Method method = Method::kTss;
-  inverse::TssOptions tss;
-  double lo_delay_s = 0.5;
-  std::string csv_path;  // output.csv (relative to the current directory), or ""
+  inverse::SolveOptions solver;  // method, scheme and every solver setting
+  std::string csv_path;          // output.csv (relative to the current directory), or ""
+
+  // The trim speed the aerodynamics are taken about: model.trim_speed, else the trajectory's
+  // initial speed.
+  double aerodynamics_speed_mps() const;
 };
+
+// The linear-aero model the maneuver names, about its trim speed (checked when the file was
+// read, so this does not fail for a maneuver from load_maneuver_file).
+model::LinearAeroModel make_model(const Maneuver& m);
 
 Maneuver load_maneuver_file(const std::string& path);
 Maneuver parse_maneuver(const std::string& yaml_text, const std::string& file_label,
                         const std::string& base_directory);
 
-const char* to_string(Method m);
+using inverse::to_string;
 
 }  // namespace tss::io

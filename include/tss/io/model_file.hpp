@@ -17,8 +17,10 @@ bool is_model_file(const std::string& path);
 // Shipped models by name ("bo105", "lynx", "puma").
 std::vector<std::string> builtin_model_names();
 model::Helicopter load_builtin_model(const std::string& name);
-// Directory holding models/ and maneuvers/: $TSS_DATA_DIR, else the source tree's data/,
-// else the installed share/tss_inverse.
+// Directory holding models/ and maneuvers/: the one set by set_data_directory, else
+// $TSS_DATA_DIR, else share/tss_inverse beside the running executable's directory (an
+// installed prefix/bin, or the build tree), else the install prefix's share/tss_inverse.
 std::string data_directory();
+void set_data_directory(const std::string& directory);
 
 }  // namespace tss::io

@@ -1,18 +1,19 @@
 #pragma once
 // Writing a run: the CSV of the contract (one row per forward-simulation sample) and the
-// JSON report.
+// JSON report (docs/maneuver-format.md).
 #include <string>
 
-#include "tss/inverse/metrics.hpp"
+#include "tss/inverse/result.hpp"
 #include "tss/io/maneuver_file.hpp"
+#include "tss/model/control_limits.hpp"
 
 namespace tss::io {
 
 struct RunDescription {
   const Maneuver* maneuver;
-  const model::LinearAeroModel* model;
+  std::string model_name;
+  const model::ControlLimits* limits;  // of the model flown: the CSV's fraction columns
   const inverse::InverseResult* result;
-  const inverse::RunMetrics* metrics;
   double cpu_seconds_total;  // everything the command spent on the solve
 };
 

@@ -4,6 +4,7 @@
 
 #include "tss/core/rotation.hpp"
 #include "tss/core/state.hpp"
+#include "tss/model/trim_guess.hpp"
 
 namespace tss::model {
 
@@ -39,6 +40,15 @@ inline core::State reference_state(const FlightCondition& fc, double psi_rad = 0
   x(core::kTheta) = fc.theta_rad;
   x(core::kPsi) = psi_rad;
   return x;
+}
+
+// A tabulated trim as the starting point of trim() (12-state models).
+inline TrimGuess<core::kRigidBodyStateSize> trim_guess_of(const FlightCondition& fc) {
+  TrimGuess<core::kRigidBodyStateSize> guess;
+  guess.phi_rad = fc.phi_rad;
+  guess.theta_rad = fc.theta_rad;
+  guess.controls = fc.controls;
+  return guess;
 }
 
 // Linear blend (1 - s) * a + s * b of every field; s in [0, 1].

@@ -23,6 +23,8 @@ struct ModelOptions {
 // Immutable parameters; derivative() is a pure function of (x, u).
 class LinearAeroModel {
  public:
+  static constexpr int kStateSize = core::kRigidBodyStateSize;  // no internal states
+
   LinearAeroModel(std::string name, MassProperties mass, double gravity_mps2,
                   FlightCondition reference, ControlLimits limits, ModelOptions options = {})
       : name_(std::move(name)),
@@ -45,6 +47,10 @@ class LinearAeroModel {
   const FlightCondition& reference() const { return reference_; }
   const ControlLimits& limits() const { return limits_; }
   const ModelOptions& options() const { return options_; }
+  // Trim starts from the tabulated trim of the reference condition.
+  TrimGuess<kStateSize> initial_trim_guess(double /*speed_mps*/) const {
+    return trim_guess_of(reference_);
+  }
 
   // Body-axis aerodynamic force (N) and moment (N m).
   template <typename Scalar>

@@ -1,28 +1,30 @@
 #pragma once
-// Numerical Jacobians of x_dot = f(x, u) by central differences, and their eigenvalues.
+// Numerical Jacobians of x_dot = f(x, u) by central differences, and their eigenvalues, for
+// any model: A is N x N with N the model's state size (internal states included).
 #include <Eigen/Dense>
 #include <complex>
 
 #include "tss/core/state.hpp"
+#include "tss/model/model_concept.hpp"
 
 namespace tss::model {
 
-using StateMatrix = Eigen::Matrix<double, core::kStateSize, core::kStateSize>;
-using InputMatrix = Eigen::Matrix<double, core::kStateSize, core::kControlSize>;
-
-struct Linearization {
-  StateMatrix A;
-  InputMatrix B;
+template <int N = core::kRigidBodyStateSize>
+struct BasicLinearization {
+  Eigen::Matrix<double, N, N> A;
+  Eigen::Matrix<double, N, core::kControlSize> B;
 };
+using Linearization = BasicLinearization<core::kRigidBodyStateSize>;
 
 // Step for column j: relative_step * (1 + |z_j|), balancing truncation and round-off.
-template <typename Model>
-Linearization linearize(const Model& model, const core::State& x, const core::Control& u,
-                        double relative_step = 1e-6) {
-  Linearization lin;
-  for (int j = 0; j < core::kStateSize; ++j) {
+template <RotorcraftModel Model>
+BasicLinearization<Model::kStateSize> linearize(const Model& model, const StateOf<Model>& x,
+                                                const core::Control& u,
+                                                double relative_step = 1e-6) {
+  BasicLinearization<Model::kStateSize> lin;
+  for (int j = 0; j < Model::kStateSize; ++j) {
     const double h = relative_step * (1.0 + std::abs(x(j)));
-    core::State xp = x, xm = x;
+    StateOf<Model> xp = x, xm = x;
     xp(j) += h;
     xm(j) -= h;
     lin.A.col(j) = (model.derivative(xp, u) - model.derivative(xm, u)) / (2.0 * h);

@@ -45,25 +45,34 @@ core::StateVector<Scalar> rigid_body_derivative(const core::StateVector<Scalar>&
   return xdot;
 }
 
-template <typename Scalar>
-core::AttitudeMatrices<Scalar> attitude_of(const core::StateVector<Scalar>& x) {
-  return core::AttitudeMatrices<Scalar>(x(core::kPhi), x(core::kTheta), x(core::kPsi));
+// Attitude matrices of a state (of any model: the Euler angles are rigid-body entries).
+template <typename Derived>
+core::AttitudeMatrices<typename Derived::Scalar> attitude_of(const Eigen::MatrixBase<Derived>& x) {
+  return core::AttitudeMatrices<typename Derived::Scalar>(x(core::kPhi), x(core::kTheta),
+                                                          x(core::kPsi));
 }
 
 // Body-axis velocity v_B = R_IB^T V_I.
-template <typename Scalar>
-core::Vector3<Scalar> velocity_B(const core::StateVector<Scalar>& x) {
+template <typename Derived>
+core::Vector3<typename Derived::Scalar> velocity_B(const Eigen::MatrixBase<Derived>& x) {
   return core::dcm_IB(x(core::kPhi), x(core::kTheta), x(core::kPsi)).transpose() *
          core::velocity_I(x);
 }
 
-// Sideslip beta = asin(v / |V|), rad; 0 at rest, where it is undefined.
+// Sideslip beta = asin(v / |V|) from the body-axis velocity, rad; 0 at rest, where it is
+// undefined. The one sideslip formula of the library (trim, slow problem, LO, CSV, analysis).
 template <typename Scalar>
-Scalar sideslip_rad(const core::StateVector<Scalar>& x) {
+Scalar sideslip_from_velocity_B_rad(const core::Vector3<Scalar>& v_B) {
   using std::asin;
-  const Scalar V = core::velocity_I(x).norm();
+  const Scalar V = v_B.norm();
   if (!(V > Scalar(1e-6))) return Scalar(0);
-  return asin(std::clamp(velocity_B(x)(1) / V, Scalar(-1), Scalar(1)));
+  return asin(std::clamp(v_B(1) / V, Scalar(-1), Scalar(1)));
+}
+
+// Sideslip of a state.
+template <typename Derived>
+typename Derived::Scalar sideslip_rad(const Eigen::MatrixBase<Derived>& x) {
+  return sideslip_from_velocity_B_rad(velocity_B(x));
 }
 
 }  // namespace tss::model

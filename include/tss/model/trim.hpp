@@ -1,23 +1,30 @@
 #pragma once
-// Trim in straight and level flight by Newton's method on the full nonlinear model.
-// Unknowns z = (phi, theta, psi, delta_A, delta_B, delta_C, delta_P); residuals: the six
-// accelerations (V_dot_I, omega_dot_B) and one condition that fixes the heading freedom,
-// zero sideslip (beta = beta_spec) in forward flight or psi = psi_spec (always at hover).
+// Trim in straight and level flight by Newton's method on the model's own derivative, for any
+// model of the concept. Unknowns z = (phi, theta, psi, delta_A, delta_B, delta_C, delta_P,
+// the model's internal states); residuals: the six accelerations (V_dot_I, omega_dot_B), one
+// condition that fixes the heading freedom (zero or given sideslip in forward flight, given
+// heading at hover or when asked), and the derivatives of the internal states. The Euler-angle
+// derivatives vanish with the rates, which level flight holds at zero; the position
+// derivative is the prescribed velocity.
 #include <Eigen/Dense>
 #include <cmath>
 #include <string>
 
+#include "tss/core/extra_condition.hpp"
 #include "tss/core/solver_status.hpp"
 #include "tss/core/state.hpp"
-#include "tss/model/linear_aero_model.hpp"
+#include "tss/model/model_concept.hpp"
 #include "tss/model/rigid_body.hpp"
+#include "tss/model/trim_guess.hpp"
+#include "tss/numerics/newton.hpp"
 
 namespace tss::model {
 
 struct TrimRequest {
+  using Condition = core::ExtraCondition;
   double speed_mps = 0.0;
   double track_rad = 0.0;  // direction of the ground velocity, from north
-  enum class Condition { kSideslip, kHeading } condition = Condition::kSideslip;
+  Condition condition = Condition::kSideslip;
   double sideslip_rad = 0.0;
   double heading_rad = 0.0;
 };
@@ -28,96 +35,95 @@ struct TrimOptions {
   double finite_difference_step = 1e-7;
 };
 
-struct TrimResult {
+template <int StateSize>
+struct BasicTrimResult {
   core::SolverStatus status = core::SolverStatus::kMaxIterations;
   int iterations = 0;
   double residual_norm = 0.0;
-  core::State state = core::State::Zero();
+  core::StateVector<double, StateSize> state = core::StateVector<double, StateSize>::Zero();
   core::Control control = core::Control::Zero();
   std::string message;
 };
+using TrimResult = BasicTrimResult<core::kRigidBodyStateSize>;
+
+// The same result with only the 12 rigid-body states (for reports that do not know the model).
+template <int StateSize>
+TrimResult rigid_body_part(const BasicTrimResult<StateSize>& t) {
+  TrimResult r;
+  r.status = t.status;
+  r.iterations = t.iterations;
+  r.residual_norm = t.residual_norm;
+  r.state = t.state.template head<core::kRigidBodyStateSize>();
+  r.control = t.control;
+  r.message = t.message;
+  return r;
+}
 
 namespace detail {
-using TrimVector = Eigen::Matrix<double, 7, 1>;
+template <int StateSize>
+using TrimVector = Eigen::Matrix<double, 7 + StateSize - core::kRigidBodyStateSize, 1>;
 
-inline core::State trim_state(const TrimRequest& req, const TrimVector& z) {
-  core::State x = core::State::Zero();
+template <int StateSize>
+core::StateVector<double, StateSize> trim_state(const TrimRequest& req,
+                                                const TrimVector<StateSize>& z) {
+  core::StateVector<double, StateSize> x = core::StateVector<double, StateSize>::Zero();
   x(core::kVN) = req.speed_mps * std::cos(req.track_rad);
   x(core::kVE) = req.speed_mps * std::sin(req.track_rad);
   x(core::kPhi) = z(0);
   x(core::kTheta) = z(1);
   x(core::kPsi) = z(2);
+  x.template tail<StateSize - core::kRigidBodyStateSize>() =
+      z.template tail<StateSize - core::kRigidBodyStateSize>();
   return x;
 }
 
-template <typename Model>
-TrimVector trim_residual(const Model& model, const TrimRequest& req, bool heading_condition,
-                         const TrimVector& z) {
-  const core::State x = trim_state(req, z);
-  const core::State xdot = model.derivative(x, core::Control(z.tail<4>()));
-  TrimVector r;
-  r.head<3>() = core::velocity_I(xdot);
-  r.segment<3>(3) = core::rates_B(xdot);
-  if (heading_condition) {
-    r(6) = z(2) - req.heading_rad;
-  } else {
-    r(6) = std::asin(velocity_B(x)(1) / req.speed_mps) - req.sideslip_rad;
-  }
-  return r;
+inline bool holds_heading(const TrimRequest& req) {
+  return req.condition == core::ExtraCondition::kHeading || req.speed_mps < 1e-6;
 }
 }  // namespace detail
 
-template <typename Model>
-TrimResult trim(const Model& model, const TrimRequest& req, const FlightCondition& guess,
-                const TrimOptions& options = {}) {
-  using detail::TrimVector;
-  const bool heading_condition =
-      req.condition == TrimRequest::Condition::kHeading || req.speed_mps < 1e-6;
-  TrimVector z;
-  z << guess.phi_rad, guess.theta_rad, heading_condition ? req.heading_rad : req.track_rad,
-      guess.controls;
-  auto residual = [&](const TrimVector& zz) {
-    return detail::trim_residual(model, req, heading_condition, zz);
-  };
+// The trim residuals at z (exposed for tests).
+template <RotorcraftModel Model>
+detail::TrimVector<Model::kStateSize> trim_residual(
+    const Model& model, const TrimRequest& req, const detail::TrimVector<Model::kStateSize>& z) {
+  constexpr int N = Model::kStateSize, kInternal = N - core::kRigidBodyStateSize;
+  const StateOf<Model> x = detail::trim_state<N>(req, z);
+  const StateOf<Model> xdot = model.derivative(x, core::Control(z.template segment<4>(3)));
+  detail::TrimVector<N> r;
+  r.template head<3>() = core::velocity_I(xdot);
+  r.template segment<3>(3) = core::rates_B(xdot);
+  r(6) = detail::holds_heading(req) ? z(2) - req.heading_rad : sideslip_rad(x) - req.sideslip_rad;
+  r.template tail<kInternal>() = xdot.template tail<kInternal>();
+  return r;
+}
 
-  TrimResult result;
-  TrimVector r = residual(z);
-  for (result.iterations = 0; result.iterations < options.max_iterations; ++result.iterations) {
-    if (!r.allFinite()) {
-      result.status = core::SolverStatus::kNonFinite;
-      break;
-    }
-    if (r.lpNorm<Eigen::Infinity>() < options.tolerance) {
-      result.status = core::SolverStatus::kConverged;
-      break;
-    }
-    Eigen::Matrix<double, 7, 7> J;
-    for (int j = 0; j < 7; ++j) {
-      TrimVector zp = z, zm = z;
-      zp(j) += options.finite_difference_step;
-      zm(j) -= options.finite_difference_step;
-      J.col(j) = (residual(zp) - residual(zm)) / (2.0 * options.finite_difference_step);
-    }
-    const Eigen::FullPivLU<Eigen::Matrix<double, 7, 7>> lu(J);
-    if (!lu.isInvertible()) {
-      result.status = core::SolverStatus::kSingular;
-      break;
-    }
-    const TrimVector dz = lu.solve(r);
-    // Damped step: halve until the residual decreases (the model is mildly nonlinear).
-    double lambda = 1.0;
-    TrimVector z_new = z - dz, r_new = residual(z_new);
-    for (int k = 0; k < 10 && !(r_new.norm() < r.norm()); ++k) {
-      lambda *= 0.5;
-      z_new = z - lambda * dz;
-      r_new = residual(z_new);
-    }
-    z = z_new;
-    r = r_new;
-  }
-  result.residual_norm = r.lpNorm<Eigen::Infinity>();
-  result.state = detail::trim_state(req, z);
-  result.control = z.tail<4>();
+template <RotorcraftModel Model>
+BasicTrimResult<Model::kStateSize> trim(const Model& model, const TrimRequest& req,
+                                        const TrimGuess<Model::kStateSize>& guess,
+                                        const TrimOptions& options = {}) {
+  constexpr int N = Model::kStateSize;
+  using Vector = detail::TrimVector<N>;
+  Vector z;
+  z.template head<7>() << guess.phi_rad, guess.theta_rad,
+      detail::holds_heading(req) ? req.heading_rad : req.track_rad, guess.controls;
+  z.template tail<N - core::kRigidBodyStateSize>() = guess.internal;
+
+  numerics::NewtonSettings settings;
+  settings.max_iterations = options.max_iterations;
+  settings.tolerance = options.tolerance;
+  settings.finite_difference_step = options.finite_difference_step;
+  settings.difference = numerics::FiniteDifference::kCentral;
+  settings.update = numerics::JacobianUpdate::kFresh;
+  settings.max_backtracks = 10;  // the model may be strongly nonlinear away from trim
+  const auto outcome = numerics::solve_newton<Vector::RowsAtCompileTime>(
+      [&](const Vector& zz, bool) { return trim_residual(model, req, zz); }, z, settings);
+
+  BasicTrimResult<N> result;
+  result.status = outcome.status;
+  result.iterations = outcome.iterations;
+  result.residual_norm = outcome.residual.template lpNorm<Eigen::Infinity>();
+  result.state = detail::trim_state<N>(req, outcome.x);
+  result.control = outcome.x.template segment<4>(3);
   if (result.status == core::SolverStatus::kConverged) {
     const int bad = model.limits().first_violation(result.control);
     if (bad >= 0) {
@@ -127,19 +133,30 @@ TrimResult trim(const Model& model, const TrimRequest& req, const FlightConditio
     } else {
       result.message = "trim converged";
     }
-  } else if (result.message.empty()) {
-    result.message = "trim did not converge: residual " + std::to_string(result.residual_norm);
+  } else {
+    result.message = "trim did not converge (" + std::string(core::to_string(result.status)) +
+                     "): residual " + std::to_string(result.residual_norm);
   }
   return result;
 }
 
-}  // namespace tss::model
-
-namespace tss::model {
-// Trim starting from the model's own reference condition.
-template <typename Model>
-requires requires(const Model& m) { m.reference(); }
-TrimResult trim(const Model& model, const TrimRequest& req, const TrimOptions& options = {}) {
-  return trim(model, req, model.reference(), options);
+// The starting point: the model's own guess if it offers one, else level attitude,
+// mid-range controls and zero internal states.
+template <RotorcraftModel Model>
+TrimGuess<Model::kStateSize> default_trim_guess(const Model& model, double speed_mps) {
+  if constexpr (requires { model.initial_trim_guess(speed_mps); }) {
+    return model.initial_trim_guess(speed_mps);
+  } else {
+    TrimGuess<Model::kStateSize> guess;
+    guess.controls = 0.5 * (model.limits().min + model.limits().max);
+    return guess;
+  }
 }
+
+template <RotorcraftModel Model>
+BasicTrimResult<Model::kStateSize> trim(const Model& model, const TrimRequest& req,
+                                        const TrimOptions& options = {}) {
+  return trim(model, req, default_trim_guess(model, req.speed_mps), options);
+}
+
 }  // namespace tss::model

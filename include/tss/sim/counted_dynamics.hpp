@@ -11,9 +11,11 @@ namespace tss::sim {
 template <model::RotorcraftModel Model>
 class CountedDynamics {
  public:
+  using State = model::StateOf<Model>;
+
   explicit CountedDynamics(const Model& model) : model_(&model) {}
 
-  core::State operator()(const core::State& x, const core::Control& u) {
+  State operator()(const State& x, const core::Control& u) {
     ++evaluations_;
     return model_->derivative(x, u);
   }

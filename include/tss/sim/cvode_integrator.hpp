@@ -17,18 +17,18 @@ struct CvodeOptions {
 
 class CvodeIntegrator {
  public:
-  // x_dot = rhs(x, u); called through a type-erased function so any model fits.
-  using Rhs = std::function<core::State(const core::State&, const core::Control&)>;
+  // rhs(x, u, x_dot) with x and x_dot of `size` entries; type-erased so that any model fits.
+  using Rhs = std::function<void(const double* x, const core::Control& u, double* x_dot)>;
 
-  CvodeIntegrator(Rhs rhs, CvodeOptions options = {});
+  CvodeIntegrator(int size, Rhs rhs, CvodeOptions options = {});
   ~CvodeIntegrator();
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
-  void reset(double t0, const core::State& x0);
-  // Integrates from the current time to t_end with u held constant. Returns false (and sets
-  // message()) when CVODE fails.
-  bool advance(double t_end, const core::Control& u, core::State& x_out);
+  void reset(double t0, const double* x0);
+  // Integrates from the current time to t_end with u held constant; x_out gets `size`
+  // entries. Returns false (and sets message()) when CVODE fails.
+  bool advance(double t_end, const core::Control& u, double* x_out);
   const std::string& message() const { return message_; }
 
  private:

@@ -1,15 +1,17 @@
 #pragma once
-// Forward simulation of the full 12-state model driven by a control history u(t), with
-// RK4 at a fixed step or CVODE sampled at the same step, behind one function.
+// Forward simulation of a model driven by a control history u(t), with RK4 at a fixed step
+// or CVODE sampled at the same step, behind one function.
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <string>
-#include <vector>
 
+#include "tss/model/model_concept.hpp"
 #include "tss/sim/control_history.hpp"
 #include "tss/sim/counted_dynamics.hpp"
 #include "tss/sim/cvode_integrator.hpp"
 #include "tss/sim/rk4.hpp"
+#include "tss/sim/trajectory.hpp"
 
 namespace tss::sim {
 
@@ -21,47 +23,39 @@ struct SimulationOptions {
   CvodeOptions cvode;
 };
 
-struct Trajectory {
-  std::vector<double> time_s;
-  std::vector<core::State> state;
-  std::vector<core::Control> control;  // the control held over the step that starts here
-  std::uint64_t rhs_evaluations = 0;
-  bool ok = true;
-  std::string message;
-};
-
 template <model::RotorcraftModel Model, ControlHistory History>
-Trajectory simulate(const Model& model, const core::State& x0, const History& u, double t0_s,
-                    double t1_s, const SimulationOptions& options = {}) {
+Trajectory simulate(const Model& model, const model::StateOf<Model>& x0, const History& u,
+                    double t0_s, double t1_s, const SimulationOptions& options = {}) {
+  using State = model::StateOf<Model>;
   CountedDynamics<Model> f(model);
   const double h = options.step_s;
   const auto steps = static_cast<std::size_t>(std::llround((t1_s - t0_s) / h));
   Trajectory out;
-  out.time_s.reserve(steps + 1);
-  out.state.reserve(steps + 1);
-  out.control.reserve(steps + 1);
+  out.internal_size = model::internal_state_size_v<Model>;
+  out.reserve(steps + 1);
 
-  CvodeIntegrator* cvode = nullptr;
-  std::unique_ptr<CvodeIntegrator> cvode_owner;
+  std::unique_ptr<CvodeIntegrator> cvode;
   if (options.integrator == Integrator::kCvode) {
-    cvode_owner = std::make_unique<CvodeIntegrator>(
-        [&f](const core::State& x, const core::Control& c) { return f(x, c); }, options.cvode);
-    cvode = cvode_owner.get();
-    cvode->reset(t0_s, x0);
+    cvode = std::make_unique<CvodeIntegrator>(
+        Model::kStateSize,
+        [&f](const double* x_in, const core::Control& c, double* xdot_out) {
+          Eigen::Map<State> xdot(xdot_out);
+          xdot = f(Eigen::Map<const State>(x_in), c);
+        },
+        options.cvode);
+    cvode->reset(t0_s, x0.data());
   }
 
-  core::State x = x0;
+  State x = x0;
   for (std::size_t k = 0; k <= steps; ++k) {
     const double t = t0_s + static_cast<double>(k) * h;
     const core::Control uk = u(t + 0.5 * h);
-    out.time_s.push_back(t);
-    out.state.push_back(x);
-    out.control.push_back(uk);
+    out.push_back(t, x, uk);
     if (k == steps) break;
     if (cvode) {
-      if (!cvode->advance(t + h, uk, x)) {
+      if (!cvode->advance(t + h, uk, x.data())) {
         out.ok = false;
-        out.message = cvode->message();
+        out.message = cvode->message() + " at t = " + std::to_string(t) + " s";
         break;
       }
     } else {

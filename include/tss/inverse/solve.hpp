@@ -1,0 +1,123 @@
+#pragma once
+// The one entry point of an inverse simulation, for any model of the concept:
+//
+//   tss::inverse::SolveOptions options;          // method, scheme, every setting
+//   const auto result = tss::inverse::solve(model, desired, constraint, options);
+//   if (!result.ok()) std::puts(result.message.c_str());
+//
+// It validates the options (messages name the fields of SolveOptions), trims the model at the
+// trajectory's start, runs the chosen method, flies the verifying simulation and computes the
+// figures of merit. Nothing throws: every failure is a result that is not ok, with a status
+// and a message. The command, the tests and the Python package all go through here.
+#include <cmath>
+#include <exception>
+#include <string>
+
+#include "tss/inverse/initial_condition.hpp"
+#include "tss/inverse/lo_solver.hpp"
+#include "tss/inverse/metrics.hpp"
+#include "tss/inverse/options.hpp"
+#include "tss/inverse/result.hpp"
+#include "tss/inverse/solve_options.hpp"
+#include "tss/inverse/tss_solver.hpp"
+#include "tss/model/model_concept.hpp"
+#include "tss/trajectory/desired_trajectory.hpp"
+
+namespace tss::inverse {
+
+namespace detail {
+inline InverseResult failed_run(const SolveOptions& options, core::SolverStatus status,
+                                std::string message) {
+  InverseResult r;
+  r.method = options.method;
+  r.drift_correction = options.tss.drift_correction;
+  r.status = status;
+  r.message = std::move(message);
+  r.failure_time_s = 0.0;
+  return r;
+}
+
+inline bool valid_inputs(const trajectory::DesiredTrajectory& desired, const Constraint& constraint,
+                         const SolveOptions& options, std::string& why) {
+  if (!options.is_valid(&why)) return false;
+  const double T = desired.duration_s();
+  if (!(T > 0.0) || !std::isfinite(T)) {
+    why = "desired trajectory: duration must be positive and finite, got " + std::to_string(T);
+    return false;
+  }
+  if (!std::isfinite(constraint.value_rad)) {
+    why = "constraint.value_rad must be finite";
+    return false;
+  }
+  const auto p0 = desired.at(0.0);
+  if (!p0.position.allFinite() || !p0.velocity.allFinite()) {
+    why = "desired trajectory: not finite at t = 0";
+    return false;
+  }
+  return true;
+}
+}  // namespace detail
+
+// From a given initial state and controls (a simulator's own trim, say): x0 holds the
+// model's internal states after the 12 rigid-body ones.
+template <model::RotorcraftModel Model>
+InverseResult solve(const Model& model, const trajectory::DesiredTrajectory& desired,
+                    const Constraint& constraint, const SolveOptions& options,
+                    const model::StateOf<Model>& x0, const core::Control& u0) {
+  std::string why;
+  if (!detail::valid_inputs(desired, constraint, options, why)) {
+    return detail::failed_run(options, core::SolverStatus::kInvalidInput,
+                              "invalid options: " + why);
+  }
+  if (!x0.allFinite() || !u0.allFinite()) {
+    return detail::failed_run(options, core::SolverStatus::kInvalidInput,
+                              "invalid initial state: not finite");
+  }
+  try {
+    InverseResult result;
+    if (options.method == Method::kTss) {
+      TssSolver<Model> solver(model, desired, constraint, options.tss);
+      solver.set_progress(options.progress);
+      result = solver.solve(x0, u0);
+    } else {
+      LoSolver<Model> solver(model, desired, constraint, options.lo());
+      solver.set_progress(options.progress);
+      result = solver.solve(x0, u0);
+    }
+    result.metrics = compute_metrics(result, desired, model.limits(), result.fast_step_s);
+    return result;
+  } catch (const std::exception& e) {  // out of memory, optimizer set-up: no result to keep
+    return detail::failed_run(options, core::SolverStatus::kAborted,
+                              std::string("inverse simulation aborted: ") + e.what());
+  }
+}
+
+// Trimmed at the trajectory's start (straight and level at its initial speed, heading along
+// its initial velocity), then solved.
+template <model::RotorcraftModel Model>
+InverseResult solve(const Model& model, const trajectory::DesiredTrajectory& desired,
+                    const Constraint& constraint, const SolveOptions& options) {
+  std::string why;
+  if (!detail::valid_inputs(desired, constraint, options, why)) {
+    return detail::failed_run(options, core::SolverStatus::kInvalidInput,
+                              "invalid options: " + why);
+  }
+  model::BasicTrimResult<Model::kStateSize> trim;
+  try {
+    trim = initial_trim(model, desired);
+  } catch (const std::exception& e) {
+    return detail::failed_run(options, core::SolverStatus::kAborted,
+                              std::string("initial trim aborted: ") + e.what());
+  }
+  if (trim.status != core::SolverStatus::kConverged) {
+    InverseResult r = detail::failed_run(options, core::SolverStatus::kTrimFailed,
+                                         "initial trim failed: " + trim.message);
+    r.initial_trim = model::rigid_body_part(trim);
+    return r;
+  }
+  InverseResult result = solve(model, desired, constraint, options, trim.state, trim.control);
+  result.initial_trim = model::rigid_body_part(trim);
+  return result;
+}
+
+}  // namespace tss::inverse

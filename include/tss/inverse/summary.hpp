@@ -1,0 +1,37 @@
+#pragma once
+// The one-line summary of a run that the command prints (and a library user can print too).
+#include <cstdio>
+#include <string>
+
+#include "tss/inverse/result.hpp"
+
+namespace tss::inverse {
+
+// "drift-corrected" or "paper" for the two-timescale method; "look-ahead" (LO) or "end of
+// step" (integration) for the baselines.
+inline const char* scheme_name(const InverseResult& r) {
+  if (r.method == Method::kLo) return "look-ahead";
+  if (r.method == Method::kIntegration) return "end of step";
+  return r.drift_correction ? "drift-corrected" : "paper";
+}
+
+// "ok", or the status name of a run that is not ok.
+inline std::string status_name(const InverseResult& r) {
+  return r.ok() ? "ok" : std::string(core::to_string(r.status));
+}
+
+inline std::string summary_line(const InverseResult& r, const std::string& maneuver_name,
+                                const std::string& model_name, double cpu_seconds) {
+  char line[512];
+  std::snprintf(
+      line, sizeof line,
+      "%s (%s) %s on %s: %s; CPU %.4f s, %llu derivative evaluations; position error max %.3f m, "
+      "final %.3f m; saturated: %s",
+      to_string(r.method), scheme_name(r), maneuver_name.c_str(), model_name.c_str(),
+      status_name(r).c_str(), cpu_seconds, static_cast<unsigned long long>(r.stats.rhs_total()),
+      r.metrics.max_position_error_m, r.metrics.final_position_error_m,
+      r.failed_control >= 0 ? "yes" : "no");
+  return line;
+}
+
+}  // namespace tss::inverse
