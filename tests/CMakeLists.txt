@@ -17,12 +17,16 @@ set(TSS_TEST_SOURCES
   test_analysis.cpp
   test_lo_solver.cpp
   test_cli.cpp
-  test_cli_input_errors.cpp)
+  test_cli_input_errors.cpp
+  test_model_types.cpp
+  test_solve.cpp)
 
 add_executable(tss_tests ${TSS_TEST_SOURCES})
 target_link_libraries(tss_tests PRIVATE tss_inverse::tss_inverse GTest::gtest_main
                                         nlohmann_json::nlohmann_json)
-target_include_directories(tss_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The example's model (examples/custom_model) is one of the model types the suite flies.
+target_include_directories(tss_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                             ${PROJECT_SOURCE_DIR}/examples/custom_model)
 tss_set_warnings(tss_tests)
 target_precompile_headers(tss_tests PRIVATE <gtest/gtest.h> <Eigen/Dense> <nlohmann/json.hpp>)
 # With the precompiled header GCC 12 reports false -Warray-bounds positives in test_cli's

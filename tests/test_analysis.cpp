@@ -89,3 +89,56 @@ TEST(LinearAnalysis, Bo105At60ktHasFiniteConjugateZerosAndThePolesOfTheLinearisa
     EXPECT_NEAR(p.damping * p.frequency_rad_s, -p.value.real(), 1e-9);
   }
 }
+
+// The README's table of transmission zeros (Baselines and transmission zeros), to the digits
+// it shows: 60 kt with the sideslip output for the three helicopters, and hover with the
+// heading output for the Bo-105. A change of the model, the trim or the zero rule shows here.
+TEST(LinearAnalysis, TransmissionZerosAreTheReadmeTable) {
+  struct Row {
+    const char* helicopter;
+    double speed_mps;
+    core::ExtraCondition output;
+    std::vector<std::complex<double>> zeros;  // upper half-plane members of the pairs
+  };
+  const double V60 = core::knots_to_mps(60.0);
+  const Row rows[] = {
+      {"bo105", V60, core::ExtraCondition::kSideslip, {{-0.108, 7.376}, {0.0098, 9.938}}},
+      {"lynx", V60, core::ExtraCondition::kSideslip, {{-0.175, 5.358}, {0.0055, 9.328}}},
+      {"puma", V60, core::ExtraCondition::kSideslip, {{-0.115, 2.666}, {0.0021, 4.618}}},
+      {"bo105", 0.0, core::ExtraCondition::kHeading, {{0.0048, 7.222}, {0.0100, 9.873}}},
+  };
+  for (const Row& row : rows) {
+    const auto m = model::make_model(test::helicopter(row.helicopter), row.speed_mps);
+    const auto a =
+        analysis::analyze_trim(m, model::TrimRequest{.speed_mps = row.speed_mps}, row.output);
+    ASSERT_EQ(a.zeros.size(), 2 * row.zeros.size()) << row.helicopter;
+    for (const auto& z : row.zeros) {
+      const bool found = std::any_of(a.zeros.begin(), a.zeros.end(), [&](const analysis::Mode& w) {
+        return std::abs(w.value.real() - z.real()) < 5e-4 &&
+               std::abs(w.value.imag() - z.imag()) < 5e-4;
+      });
+      EXPECT_TRUE(found) << row.helicopter << " at " << row.speed_mps << " m/s: " << z;
+    }
+  }
+}
+
+// Near-zero poles (the free position and heading integrators) are reported as zeros, not as
+// modes with a damping ratio and a period of 10^7 s.
+TEST(LinearAnalysis, IntegratorPolesAreReportedAsZero) {
+  const auto m = model::make_model(test::helicopter("bo105"), core::knots_to_mps(60.0));
+  const auto a =
+      analysis::analyze_trim(m, model::TrimRequest{.speed_mps = core::knots_to_mps(60.0)},
+                             core::ExtraCondition::kSideslip);
+  const auto zero_poles = std::count_if(a.poles.begin(), a.poles.end(),
+                                        [](const analysis::Mode& p) { return p.is_zero; });
+  EXPECT_EQ(zero_poles, 4);  // R_N, R_E, R_D and psi do not feed back in level flight
+  for (const auto& p : a.poles) {
+    if (p.is_zero) {
+      EXPECT_EQ(p.value, std::complex<double>(0.0));
+      EXPECT_TRUE(std::isinf(p.period_s));
+    } else {
+      EXPECT_GT(std::abs(p.value), analysis::kZeroPoleMagnitude);
+      EXPECT_TRUE(std::isinf(p.period_s) || p.period_s < 1e4) << p.value;
+    }
+  }
+}

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "cli_fixtures.hpp"
 
@@ -98,22 +99,76 @@ TEST_P(PaperManeuver, PaperSchemeRunsToCompletion) {
   }
 }
 
-// The baselines run every shipped maneuver to completion or fail cleanly with exit 3.
-TEST_P(PaperManeuver, BaselinesCompleteOrFailCleanly) {
+// The baselines on every shipped maneuver: LO converges on all of them, and so does the
+// integration method except on the hurdle-hop, where it diverges until delta_A saturates at
+// 14.56 s (README, baselines: the inverse of its marginally unstable transmission zeros).
+TEST_P(PaperManeuver, BaselinesConvergeExceptTheIntegrationMethodOnTheHurdleHop) {
   const std::string name = GetParam();
-  for (const char* method : {"lo", "integration"}) {
+  for (const std::string method : {"lo", "integration"}) {
     const CommandRun r =
         run("'" + maneuver(name) + "' --method " + method + " --report report.json",
             name + "_" + method);
-    ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 3) << method << ": " << r.output;
     std::ifstream report_file(r.dir / "report.json");
     const auto report = nlohmann::json::parse(report_file);
     EXPECT_EQ(report["method"], method);
-    EXPECT_EQ(report["status"] == "ok", r.exit_code == 0) << r.output;
-    if (r.exit_code == 3) {
-      EXPECT_TRUE(report["failure_time_s"].is_number());
+    if (name == "hurdle_hop" && method == "integration") {
+      ASSERT_EQ(r.exit_code, 3) << r.output;
+      EXPECT_EQ(report["status"], "saturated");
+      EXPECT_EQ(report["saturated_control"], "delta_A");
+      EXPECT_NEAR(report["failure_time_s"].get<double>(), 14.5625, 1e-9);
+    } else {
+      ASSERT_EQ(r.exit_code, 0) << method << ": " << r.output;
+      EXPECT_EQ(report["status"], "ok");
+      EXPECT_LT(report["max_position_error_m"].get<double>(), 1.0) << method;
     }
   }
+}
+
+// The 20 s turns set solver.attitude_filter_frequency: 30 (their files say why): with the
+// default 20 rad/s the filter's 0.1 s lag leaves them just over 1 m (README, filter study).
+TEST(Cli, TwentySecondTurnsNeedTheirFasterFilter) {
+  for (const std::string name : {"turn_left_20s", "turn_right_20s"}) {
+    std::ifstream in(maneuver(name));
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string yaml = text.str();
+    const auto at = yaml.find("  attitude_filter_frequency: 30");
+    ASSERT_NE(at, std::string::npos) << name;
+    const fs::path defaulted = fs::temp_directory_path() / (name + "_default_filter.yaml");
+    std::ofstream(defaulted) << yaml.erase(at,
+                                           std::string("  attitude_filter_frequency: 30").size());
+    auto max_error = [&](const std::string& file, const std::string& tag) {
+      const CommandRun r = run("'" + file + "' --report report.json", tag);
+      EXPECT_EQ(r.exit_code, 0) << r.output;
+      std::ifstream report_file(r.dir / "report.json");
+      return nlohmann::json::parse(report_file)["max_position_error_m"].get<double>();
+    };
+    EXPECT_LT(max_error(maneuver(name), name + "_shipped"), 1.0) << name;
+    EXPECT_GT(max_error(defaulted.string(), name + "_default"), 1.0) << name;
+  }
+}
+
+// solver.attitude_filter_lead feeds the filter its lag ahead: on the Bo-105 side-step it cuts
+// the drift-corrected error about fourfold (0.16 -> 0.04 m), on the Puma it makes the slow loop
+// ring until a control saturates, which is why it is off by default (README, filter study).
+TEST(Cli, AttitudeFilterLeadIsWiredHelpsTheBo105AndUpsetsThePuma) {
+  const fs::path file = fs::temp_directory_path() / "tss_cli_lead.yaml";
+  auto fly = [&](const char* heli, const char* lead, const std::string& tag) {
+    std::ofstream(file) << "model: {builtin: " << heli
+                        << "}\ntrajectory: {kind: side_step}\nconstraint: {heading_deg: 0}\n"
+                           "solver: {attitude_filter_lead: "
+                        << lead << "}\n";
+    const CommandRun r = run("'" + file.string() + "' --report report.json", tag);
+    std::ifstream report_file(r.dir / "report.json");
+    return std::make_pair(r.exit_code,
+                          nlohmann::json::parse(report_file)["max_position_error_m"].get<double>());
+  };
+  const auto off = fly("bo105", "false", "lead_off"), on = fly("bo105", "true", "lead_on");
+  ASSERT_EQ(off.first, 0);
+  ASSERT_EQ(on.first, 0);
+  EXPECT_LT(on.second, 0.5 * off.second) << on.second << " vs " << off.second;
+  EXPECT_EQ(fly("puma", "false", "lead_puma_off").first, 0);
+  EXPECT_EQ(fly("puma", "true", "lead_puma_on").first, 3);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, PaperManeuver, ::testing::ValuesIn(kPaperManeuvers));

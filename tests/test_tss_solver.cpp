@@ -79,17 +79,31 @@ TEST(TssSolver, AttitudeCommandsAreC1InBothSchemes) {
   }
 }
 
-TEST(TssSolver, ControlsReplayedFromTheInitialStateReproduceTheFlight) {
+// The verifying flight is checked through an independent integrator: the computed controls
+// flown by CVODE (BDF, tolerances 1e-10) from the trimmed state follow the RK4 flight to
+// within RK4's own error and stay on the path.
+TEST(TssSolver, ControlsReplayedByCvodeReproduceTheFlight) {
   const auto f = fly("lynx", trajectory::make_trajectory(trajectory::HurdleHop{}), test::sideslip(),
                      defaults());
   ASSERT_TRUE(f.result.ok());
+  sim::SimulationOptions cvode;
+  cvode.integrator = sim::Integrator::kCvode;
   const auto replay =
-      sim::simulate(*f.model, f.trim.state, inverse::computed_controls(f.result), 0.0, 30.0);
-  double worst = 0.0;
-  for (std::size_t k = 0; k < replay.state.size(); ++k) {
-    worst = std::max(worst, (replay.state[k] - f.result.flown.state[k]).lpNorm<Eigen::Infinity>());
+      sim::simulate(*f.model, f.trim.state, inverse::computed_controls(f.result), 0.0, 30.0, cvode);
+  ASSERT_TRUE(replay.ok) << replay.message;
+  ASSERT_EQ(replay.size(), f.result.flown.size());
+  double worst = 0.0, worst_path = 0.0;
+  for (std::size_t k = 0; k < replay.size(); ++k) {
+    worst = std::max(
+        worst,
+        (core::position_I(replay.state[k]) - core::position_I(f.result.flown.state[k])).norm());
+    worst_path = std::max(
+        worst_path,
+        (core::position_I(replay.state[k]) - f.desired->at(replay.time_s[k]).position).norm());
   }
-  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(worst, 0.05);
+  EXPECT_GT(worst, 0.0);  // two integrators, not the same call twice
+  EXPECT_LT(worst_path, 1.0);
 }
 
 TEST(TssSolver, ControlsStayWithinTheirLimits) {

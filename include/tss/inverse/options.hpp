@@ -28,8 +28,10 @@ struct TssOptions {
   bool neglect_fast_control_forces = false;       // u_F_bar' = 0 in the slow forces (paper Fig. 10)
   double attitude_filter_frequency_rad_s = 20.0;  // omega_n of the command filter
   double attitude_filter_damping = 1.0;           // zeta of the command filter
-  // Feed the filter 2 zeta / omega_n ahead to cancel its lag. Off by default: it halves the
-  // Bo-105 errors but makes the Puma's slow loop ring (README, drift-corrected scheme).
+  // Feed the filter 2 zeta / omega_n ahead to cancel its lag. Off by default: on the Bo-105
+  // (drift-corrected) it cuts the error of the slalom, side-step and 20 s turn 1.7-4 times
+  // (not the hurdle-hop's), but it makes the Puma's slow loop ring until a control saturates
+  // (README, attitude-command filter).
   bool attitude_filter_lead = false;
   // Fast-problem output: attitude error + rate_time_s * Euler-rate error at the end of each
   // delta_t. 0 is the paper's pure end-attitude condition (see README: it rings at delta_t).
