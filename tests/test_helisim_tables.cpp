@@ -20,7 +20,7 @@ bool within_table_precision(double published, double ours) {
   return std::abs(published - ours) <= std::max(2e-3, 1e-3 * std::abs(published));
 }
 
-// The one known misprint (see data/models/bo105.yaml and the shared data header): Bo-105 at
+// The one known misprint (see data/models/bo105.yaml and data/sources/helisim-linear-models.yaml): Bo-105 at
 // 40 kt, row theta_dot, column r is printed -0.0291; the trim roll implied by the gravity
 // terms and the phi_dot row gives +0.0291.
 bool is_known_misprint(const std::string& heli, double speed_kt, int row, int col) {

@@ -1,16 +1,19 @@
 #!/usr/bin/env python3
-"""Regenerate data/models/{bo105,lynx,puma}.yaml from ../shared/data/helisim-linear-models.yaml.
+"""Regenerate data/models/{bo105,lynx,puma}.yaml from data/sources/helisim-linear-models.yaml.
 
 The published A and B tables are copied verbatim; the conversion to aerodynamic derivatives
 happens in C++ (include/tss/model/helisim_table.hpp), where it is tested. This script adds the
 absolute trim controls and the control ranges, which the tables do not give (see ASSUMPTIONS).
-Usage: python3 tools/make_model_files.py SHARED_DATA.yaml OUT_DIR
+Usage: python3 tools/make_model_files.py [SOURCE.yaml [OUT_DIR]]
+  (defaults: data/sources/helisim-linear-models.yaml and data/models; needs PyYAML)
 """
+import pathlib
 import sys
 
 import yaml
 
-ASSUMED_LIMITS_DEG = {  # no source in the shared data: a stated assumption, the same for all
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+ASSUMED_LIMITS_DEG = {  # no source in the source data: a stated assumption, the same for all
     "theta_0": (0.0, 24.0),
     "theta_1s": (-12.0, 12.0),
     "theta_1c": (-8.0, 8.0),
@@ -35,16 +38,18 @@ def fmt_row(row):
 
 
 def main():
-    shared_path, out_dir = sys.argv[1], sys.argv[2]
-    data = yaml.safe_load(open(shared_path))
+    source = sys.argv[1] if len(sys.argv) > 1 else ROOT / "data/sources/helisim-linear-models.yaml"
+    out_dir = sys.argv[2] if len(sys.argv) > 2 else ROOT / "data/models"
+    data = yaml.safe_load(open(source))
     flight_test = data["bo105_flight_test_trim_deg"]
     for key, heli in data["helicopters"].items():
         inertia = heli["inertia_kgm2"]
         out = []
         out.append(f"# {heli['name']}: Helisim linearised model for tss-inverse.")
         out.append(f"# A and B: {heli['source']} (Padfield, Helicopter Flight Dynamics, 2nd ed., 2007,")
-        out.append("# App. 4B.3), copied verbatim from the project's shared transcription (public HEROES")
-        out.append("# toolbox data files). Mass and inertias: Padfield App. 4B.1. Units SI; angles rad.")
+        out.append("# App. 4B.3), copied verbatim from data/sources/helisim-linear-models.yaml (a transcription")
+        out.append("# of the public HEROES toolbox data files). Mass and inertias: Padfield App. 4B.1.")
+        out.append("# Units SI; angles rad. Regenerate with tools/make_model_files.py.")
         out.append("# Orders (Padfield): states [u, w, q, theta, v, p, phi, r];")
         out.append("#   rows [X, Z, M, theta_dot, Y, L, phi_dot, N]; controls [theta_0, theta_1s, theta_1c, theta_0tr].")
         out.append("# Roles (include/tss/model/helisim_table.hpp): delta_A = theta_1c, delta_B = theta_1s,")
@@ -55,10 +60,11 @@ def main():
         out.append("# ASSUMPTION (no source): control ranges below are not published with these tables.")
         out.append("#   They are the same assumed blade-pitch ranges for all three helicopters.")
         if key == "bo105":
-            out.append("# trim_controls_deg: Bo-105 flight-test trim (Padfield Ch. 4 figures, digitised in the")
-            out.append("#   shared data), interpolated linearly in speed, extrapolated linearly past 100 kt.")
+            out.append("# trim_controls_deg: Bo-105 flight-test trim (Padfield Ch. 4 figures, digitised in")
+            out.append("#   data/sources/helisim-linear-models.yaml), interpolated linearly in speed,")
+            out.append("#   extrapolated linearly past 100 kt.")
         else:
-            out.append("# ASSUMPTION (no source): absolute trim controls of this helicopter are not in the shared")
+            out.append("# ASSUMPTION (no source): absolute trim controls of this helicopter are not in the source")
             out.append("#   data; trim_controls_deg reuse the Bo-105 flight-test trim at the same speed as a")
             out.append("#   stand-in. They only set where the assumed ranges sit; the linear model uses deviations.")
         out.append(f"name: \"{heli['name']}\"")

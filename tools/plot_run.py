@@ -21,7 +21,7 @@ import matplotlib
 matplotlib.use("Agg")  # files only, no display
 import matplotlib.pyplot as plt  # noqa: E402
 
-# The columns every run CSV has (../shared/reference/maneuver-format.md).
+# The columns every run CSV has (docs/maneuver-format.md).
 REQUIRED = ["t", "R_N", "R_E", "R_D", "R_N_des", "R_E_des", "R_D_des", "V",
             "phi_deg", "theta_deg", "psi_deg",
             "delta_A_frac", "delta_B_frac", "delta_C_frac", "delta_P_frac"]

@@ -111,6 +111,18 @@ def main():
                 cells.append(f"{r['max_position_error_m']:.2f}" + ("" if r["status"] == "ok" else
                              f" ({r['status']} at {r['failure_time_s']:.1f} s)"))
             print(f"| {heli} | {wn} | {cells[0]} | {cells[1]} |")
+    print("\n**Attitude-filter lead (solver.attitude_filter_lead), shipped files**\n")
+    print("| vehicle | maneuver | scheme | lead | status | max error (m) | final error (m) | rates last 2 s (deg/s) |")
+    print("|---|---|---|---|---|---|---|---|")
+    for heli in ["bo105", "puma"]:
+        for m in ["hurdle_hop", "slalom_sideslip", "side_step", "turn_left_20s"]:
+            for args, scheme in [([], "drift"), (["--no-drift-correction"], "paper")]:
+                for lead in ["false", "true"]:
+                    text = variant(m, model=heli) + f"  attitude_filter_lead: {lead}\n"
+                    r, code = run(text, m, *args)
+                    status = r["status"] if r["status"] == "ok" else f"{r['status']} at {r['failure_time_s']:.1f} s"
+                    print(f"| {heli} | {m} | {scheme} | {lead} | {status} | {r['max_position_error_m']:.2f} | "
+                          f"{r['final_position_error_m']:.2f} | {max(r['final_rates_deg_s']):.2f} |")
     print("\n**Methods side by side (Bo-105): two-timescale vs local optimization (lo, delta_tau = 0.5 s) "
           "vs integration (outputs at the end of each 1/16 s step)**\n")
     print("| maneuver | method | status | max error (m) | final error (m) | peak p/q/r (deg/s) | "

@@ -1,6 +1,6 @@
 #pragma once
 // `tss_inverse MANEUVER.yaml [-o OUT.csv] [--method ...] [--report R.json] [--quiet]`: the
-// contract of ../shared/reference/maneuver-format.md.
+// contract of docs/maneuver-format.md.
 namespace tss::app {
 int run_command(int argc, char** argv);
 }

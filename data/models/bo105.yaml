@@ -1,7 +1,8 @@
 # MBB Bo-105: Helisim linearised model for tss-inverse.
 # A and B: Padfield 2007, Helisim MBB Bo-105, pp. 287-291 (Padfield, Helicopter Flight Dynamics, 2nd ed., 2007,
-# App. 4B.3), copied verbatim from the project's shared transcription (public HEROES
-# toolbox data files). Mass and inertias: Padfield App. 4B.1. Units SI; angles rad.
+# App. 4B.3), copied verbatim from data/sources/helisim-linear-models.yaml (a transcription
+# of the public HEROES toolbox data files). Mass and inertias: Padfield App. 4B.1.
+# Units SI; angles rad. Regenerate with tools/make_model_files.py.
 # Orders (Padfield): states [u, w, q, theta, v, p, phi, r];
 #   rows [X, Z, M, theta_dot, Y, L, phi_dot, N]; controls [theta_0, theta_1s, theta_1c, theta_0tr].
 # Roles (include/tss/model/helisim_table.hpp): delta_A = theta_1c, delta_B = theta_1s,
@@ -11,8 +12,9 @@
 #
 # ASSUMPTION (no source): control ranges below are not published with these tables.
 #   They are the same assumed blade-pitch ranges for all three helicopters.
-# trim_controls_deg: Bo-105 flight-test trim (Padfield Ch. 4 figures, digitised in the
-#   shared data), interpolated linearly in speed, extrapolated linearly past 100 kt.
+# trim_controls_deg: Bo-105 flight-test trim (Padfield Ch. 4 figures, digitised in
+#   data/sources/helisim-linear-models.yaml), interpolated linearly in speed,
+#   extrapolated linearly past 100 kt.
 name: "MBB Bo-105"
 source: "Padfield 2007, Helisim MBB Bo-105, pp. 287-291"
 gravity_mps2: 9.81

@@ -1,7 +1,8 @@
 # Aerospatiale SA330 Puma: Helisim linearised model for tss-inverse.
 # A and B: Padfield 2007, Helisim Aerospatiale SA330 Puma, pp. 282-287 (Padfield, Helicopter Flight Dynamics, 2nd ed., 2007,
-# App. 4B.3), copied verbatim from the project's shared transcription (public HEROES
-# toolbox data files). Mass and inertias: Padfield App. 4B.1. Units SI; angles rad.
+# App. 4B.3), copied verbatim from data/sources/helisim-linear-models.yaml (a transcription
+# of the public HEROES toolbox data files). Mass and inertias: Padfield App. 4B.1.
+# Units SI; angles rad. Regenerate with tools/make_model_files.py.
 # Orders (Padfield): states [u, w, q, theta, v, p, phi, r];
 #   rows [X, Z, M, theta_dot, Y, L, phi_dot, N]; controls [theta_0, theta_1s, theta_1c, theta_0tr].
 # Roles (include/tss/model/helisim_table.hpp): delta_A = theta_1c, delta_B = theta_1s,
@@ -11,7 +12,7 @@
 #
 # ASSUMPTION (no source): control ranges below are not published with these tables.
 #   They are the same assumed blade-pitch ranges for all three helicopters.
-# ASSUMPTION (no source): absolute trim controls of this helicopter are not in the shared
+# ASSUMPTION (no source): absolute trim controls of this helicopter are not in the source
 #   data; trim_controls_deg reuse the Bo-105 flight-test trim at the same speed as a
 #   stand-in. They only set where the assumed ranges sit; the linear model uses deviations.
 name: "Aerospatiale SA330 Puma"
