@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "actuator_lag_model.hpp"
 #include "model_fixtures.hpp"
 #include "tss/inverse/attitude_filter.hpp"
 #include "tss/inverse/fast_problem.hpp"
@@ -98,9 +99,9 @@ struct SolveAllocations {
   long tss_drift, tss_paper, lo;
 };
 
-SolveAllocations allocations_of(const trajectory::HurdleHop& hop) {
+template <typename Model>
+SolveAllocations allocations_of(const Model& m, const trajectory::HurdleHop& hop) {
   const auto desired = trajectory::make_trajectory(hop);
-  const auto m = model::make_model(test::helicopter("bo105"), 30.87);
   const auto trim = inverse::initial_trim(m, *desired);
   const inverse::Constraint sideslip{inverse::ExtraCondition::kSideslip, 0.0};
   inverse::TssOptions paper;
@@ -131,13 +132,27 @@ SolveAllocations allocations_of(const trajectory::HurdleHop& hop) {
 }
 
 TEST(Allocation, WholeSolvesAllocateOnlyInSetUp) {
-  const SolveAllocations once = allocations_of(trajectory::HurdleHop{});
-  const SolveAllocations twice = allocations_of(trajectory::HurdleHop{}.stretched(2.0));
+  const auto m = model::make_model(test::helicopter("bo105"), 30.87);
+  const SolveAllocations once = allocations_of(m, trajectory::HurdleHop{});
+  const SolveAllocations twice = allocations_of(m, trajectory::HurdleHop{}.stretched(2.0));
   EXPECT_EQ(twice.tss_drift, once.tss_drift);
   EXPECT_EQ(twice.tss_paper, once.tss_paper);
   EXPECT_EQ(twice.lo, once.lo);
   EXPECT_LT(once.tss_drift, 40);  // a handful of reserve() calls, not one per interval
   EXPECT_LT(once.lo, 40);
+}
+
+// The same for a model with internal states (the example's Bo-105 with four actuator
+// states): the templated state is fixed-size too.
+TEST(Allocation, WholeSolvesOfAModelWithInternalStatesAllocateOnlyInSetUp) {
+  const custom::ActuatorLagModel m(model::make_model(test::helicopter("bo105"), 30.87),
+                                   core::Control::Constant(0.05));
+  const SolveAllocations once = allocations_of(m, trajectory::HurdleHop{});
+  const SolveAllocations twice = allocations_of(m, trajectory::HurdleHop{}.stretched(2.0));
+  EXPECT_EQ(twice.tss_drift, once.tss_drift);
+  EXPECT_EQ(twice.tss_paper, once.tss_paper);
+  EXPECT_EQ(twice.lo, once.lo);
+  EXPECT_LT(once.tss_drift, 40);
 }
 
 TEST(Allocation, TheCounterSeesAnAllocation) {
