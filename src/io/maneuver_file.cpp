@@ -53,6 +53,23 @@ bool optional_bool(const Context& c, const YAML::Node& map, const char* key,
     c.r.fail(map[key], field + ": expected true or false, got '" + map[key].Scalar() + "'");
   }
 }
+// One of a fixed set of words, each naming a value: `solver.predictor: expected helix or rk4,
+// got 'x'` otherwise.
+template <typename T>
+T choice(const Context& c, const YAML::Node& map, const char* key, const std::string& field,
+         std::initializer_list<std::pair<const char*, T>> options, T fallback) {
+  if (!map[key]) return fallback;
+  const std::string word = map[key].Scalar();
+  std::string known;
+  std::size_t i = 0;
+  for (const auto& [name, value] : options) {
+    if (word == name) return value;
+    known += (i == 0 ? "" : i + 1 == options.size() ? " or " : ", ") + std::string(name);
+    ++i;
+  }
+  c.r.fail(map[key], field + ": expected " + known + ", got '" + word + "'");
+}
+
 std::string required_string(const Context& c, const YAML::Node& map, const char* key,
                             const std::string& field) {
   const YAML::Node n = c.r.require(map, key, field);
@@ -264,17 +281,10 @@ void parse_solver_section(const Context& c, const YAML::Node& s, Maneuver& m) {
        "jacobian_update"},
       "solver");
   auto& o = m.solver.tss;
-  if (s["method"]) {
-    const std::string method = s["method"].Scalar();
-    if (method == "tss")
-      m.solver.method = Method::kTss;
-    else if (method == "lo")
-      m.solver.method = Method::kLo;
-    else if (method == "integration")
-      m.solver.method = Method::kIntegration;
-    else
-      c.r.fail(s["method"], "solver.method: expected tss, lo or integration, got '" + method + "'");
-  }
+  m.solver.method =
+      choice(c, s, "method", "solver.method",
+             {{"tss", Method::kTss}, {"lo", Method::kLo}, {"integration", Method::kIntegration}},
+             m.solver.method);
   o.slow_step_s = optional_positive(c, s, "slow_step", "solver.slow_step", o.slow_step_s);
   if (s["fast_intervals"]) {
     const double n = c.r.number(s["fast_intervals"], "solver.fast_intervals");
@@ -301,39 +311,23 @@ void parse_solver_section(const Context& c, const YAML::Node& s, Maneuver& m) {
       c, s, "attitude_filter_damping", "solver.attitude_filter_damping", o.attitude_filter_damping);
   o.attitude_filter_lead = optional_bool(c, s, "attitude_filter_lead",
                                          "solver.attitude_filter_lead", o.attitude_filter_lead);
-  if (s["jacobian_update"]) {
-    const std::string j = s["jacobian_update"].Scalar();
-    if (j == "carried")
-      o.jacobian_update = numerics::JacobianUpdate::kCarried;
-    else if (j == "fresh")
-      o.jacobian_update = numerics::JacobianUpdate::kFresh;
-    else
-      c.r.fail(s["jacobian_update"],
-               "solver.jacobian_update: expected carried or fresh, got '" + j + "'");
-  }
+  o.jacobian_update = choice(c, s, "jacobian_update", "solver.jacobian_update",
+                             {{"carried", numerics::JacobianUpdate::kCarried},
+                              {"fresh", numerics::JacobianUpdate::kFresh}},
+                             o.jacobian_update);
   if (s["fast_rate_time"]) {
     o.fast_rate_time_s = c.r.number(s["fast_rate_time"], "solver.fast_rate_time");
     if (o.fast_rate_time_s < 0.0)
       c.r.fail(s["fast_rate_time"], "solver.fast_rate_time: must not be negative");
   }
-  if (s["predictor"]) {
-    const std::string p = s["predictor"].Scalar();
-    if (p == "helix")
-      o.predictor = inverse::SlowPredictor::kCubicHelix;
-    else if (p == "rk4")
-      o.predictor = inverse::SlowPredictor::kRk4;
-    else
-      c.r.fail(s["predictor"], "solver.predictor: expected helix or rk4, got '" + p + "'");
-  }
-  if (s["integrator"]) {
-    const std::string p = s["integrator"].Scalar();
-    if (p == "rk4")
-      o.verification_integrator = sim::Integrator::kRk4;
-    else if (p == "cvode")
-      o.verification_integrator = sim::Integrator::kCvode;
-    else
-      c.r.fail(s["integrator"], "solver.integrator: expected rk4 or cvode, got '" + p + "'");
-  }
+  o.predictor = choice(
+      c, s, "predictor", "solver.predictor",
+      {{"helix", inverse::SlowPredictor::kCubicHelix}, {"rk4", inverse::SlowPredictor::kRk4}},
+      o.predictor);
+  o.verification_integrator =
+      choice(c, s, "integrator", "solver.integrator",
+             {{"rk4", sim::Integrator::kRk4}, {"cvode", sim::Integrator::kCvode}},
+             o.verification_integrator);
   if (!o.integration_step_divides_fast_step()) {
     const YAML::Node at = s["integration_step"] ? s["integration_step"] : s;
     c.r.fail(at, "solver.integration_step: " + detail::number_text(o.integration_step_s) +
