@@ -4,9 +4,7 @@
 
 #include <map>
 
-#include "tss/inverse/initial_condition.hpp"
-#include "tss/inverse/lo_solver.hpp"
-#include "tss/inverse/tss_solver.hpp"
+#include "tss/inverse/compiled_models.hpp"
 #include "tss/io/model_file.hpp"
 #include "tss/trajectory/maneuvers.hpp"
 
@@ -87,7 +85,46 @@ inverse::TssOptions slow_step(double dt, int n) {
   return o;
 }
 
+// Through the entry point from the trimmed state, as the command runs it (trim excluded).
+void run_solve(benchmark::State& state, const Case& c, const inverse::SolveOptions& options) {
+  inverse::InverseResult r;
+  for (auto _ : state) {
+    r = inverse::solve(c.model, *c.desired, c.constraint, options, c.trim.state, c.trim.control);
+    benchmark::DoNotOptimize(r.flown.state.back());
+  }
+  report(state, r, c.desired->duration_s());
+}
+
+// The CPU comparison of the paper, in three pairs: the paper's (LO as published, SLSQP with
+// forward differences at every step, against TSS with fresh Jacobians), the accelerated one
+// (Newton LO and TSS, both with carried Jacobians: BM_Lo_* against BM_TssDrift_*), and the
+// cross pair (the paper's LO against the accelerated TSS).
+inverse::SolveOptions tss_with(numerics::JacobianUpdate update) {
+  inverse::SolveOptions o;
+  o.tss.jacobian_update = update;
+  return o;
+}
+inverse::SolveOptions paper_lo() {
+  inverse::SolveOptions o = tss_with(numerics::JacobianUpdate::kFresh);
+  o.method = inverse::Method::kLo;
+  o.lo_solver = inverse::LoOptions::StepSolver::kSlsqp;
+  return o;
+}
+
 }  // namespace
+
+static void BM_PaperLo_HurdleHop(benchmark::State& s) { run_solve(s, hurdle_hop(), paper_lo()); }
+static void BM_PaperLo_SideStep(benchmark::State& s) { run_solve(s, side_step(), paper_lo()); }
+static void BM_TssFresh_HurdleHop(benchmark::State& s) {
+  run_solve(s, hurdle_hop(), tss_with(numerics::JacobianUpdate::kFresh));
+}
+static void BM_TssFresh_SideStep(benchmark::State& s) {
+  run_solve(s, side_step(), tss_with(numerics::JacobianUpdate::kFresh));
+}
+BENCHMARK(BM_PaperLo_HurdleHop)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperLo_SideStep)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TssFresh_HurdleHop)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TssFresh_SideStep)->Unit(benchmark::kMillisecond);
 
 static void BM_TssDrift_HurdleHop(benchmark::State& s) { run_tss(s, hurdle_hop(), {}); }
 static void BM_TssPaper_HurdleHop(benchmark::State& s) { run_tss(s, hurdle_hop(), paper()); }
@@ -99,6 +136,9 @@ static void BM_Integration_SideStep(benchmark::State& s) { run_lo(s, side_step()
 // Delta_t = 0.125 s stands in for the paper's 0.12 s: delta_t must stay a multiple of delta_eta.
 static void BM_TssDrift_HurdleHop_SlowStep0125(benchmark::State& s) {
   run_tss(s, hurdle_hop(), slow_step(0.125, 2));
+}
+static void BM_TssDrift_HurdleHop_SlowStep0250(benchmark::State& s) {
+  run_tss(s, hurdle_hop(), slow_step(0.25, 4));
 }
 static void BM_TssDrift_HurdleHop_SlowStep0500(benchmark::State& s) {
   run_tss(s, hurdle_hop(), slow_step(0.5, 8));
@@ -114,6 +154,7 @@ BENCHMARK(BM_TssPaper_SideStep)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Lo_SideStep)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Integration_SideStep)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TssDrift_HurdleHop_SlowStep0125)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TssDrift_HurdleHop_SlowStep0250)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TssDrift_HurdleHop_SlowStep0500)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TssDrift_HurdleHop_Stretch2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TssDrift_HurdleHop_Stretch4)->Unit(benchmark::kMillisecond);

@@ -2,7 +2,7 @@
 // diverges on the hurdle-hop, and what happens after the maneuver, measured.
 #include <gtest/gtest.h>
 
-#include "tss/inverse/lo_solver.hpp"
+#include "tss/inverse/compiled_models.hpp"
 #include "tss_fixtures.hpp"
 
 using namespace tss;
@@ -99,4 +99,56 @@ TEST(LoSolver, CountsSolveAndVerificationEvaluations) {
   EXPECT_GT(f.result.stats.slow.rhs_evaluations,
             30u * 16u * 16u * 4u);  // >= one look-ahead per step
   EXPECT_EQ(f.result.stats.verification.rhs_evaluations, 4u * 30u * 32u);
+}
+
+// LO as published (SLSQP on the squared look-ahead error, forward-difference gradients, the
+// control limits as bounds) and LO by Newton on the square system solve the same problem at
+// every step: their controls agree to the solvers' tolerance, and the published one costs
+// more derivative evaluations.
+TEST(LoSolver, SlsqpAsPublishedGivesTheNewtonControls) {
+  const auto hop = trajectory::make_trajectory(trajectory::HurdleHop{});
+  const auto m = model::make_model(test::helicopter("bo105"), core::knots_to_mps(60.0));
+  inverse::SolveOptions newton;
+  newton.method = inverse::Method::kLo;
+  inverse::SolveOptions slsqp = newton;
+  slsqp.lo_solver = inverse::LoOptions::StepSolver::kSlsqp;
+  slsqp.tss.jacobian_update = numerics::JacobianUpdate::kFresh;
+  const auto a = inverse::solve(m, *hop, test::sideslip(), newton);
+  const auto b = inverse::solve(m, *hop, test::sideslip(), slsqp);
+  ASSERT_TRUE(a.ok()) << a.message;
+  ASSERT_TRUE(b.ok()) << b.message;
+  ASSERT_EQ(a.fast_controls.size(), b.fast_controls.size());
+  // Both meet |e| < 1e-6 at every look-ahead; the control difference that allows, through
+  // the look-ahead sensitivity (about 1e-2 m per mrad), is far below 1e-5 rad.
+  double worst = 0.0;
+  for (double t = 0.5 / 16.0; t < 30.0; t += 1.0 / 16.0)
+    worst = std::max(worst, (a.fast_controls(t) - b.fast_controls(t)).lpNorm<Eigen::Infinity>());
+  EXPECT_LT(worst, 1e-5);
+  EXPECT_NEAR(a.metrics.max_position_error_m, b.metrics.max_position_error_m, 1e-4);
+  EXPECT_GT(b.stats.rhs_total(), 2 * a.stats.rhs_total());
+  EXPECT_GT(b.stats.slow_evaluations, 0);
+}
+
+// With the limits as bounds, SLSQP cannot leave them: a hop beyond the helicopter's range
+// ends as saturation with the control on its bound, at the step and on the control where
+// Newton's unconstrained solution leaves the range (delta_B at 3.375 s), not as a wrong answer.
+TEST(LoSolver, SlsqpReportsSaturationWhereNewtonLeavesTheRange) {
+  trajectory::HurdleHop tall;
+  tall.height_m = 50.0;
+  tall.hop_duration_s = 10.0;
+  tall.duration_s = 20.0;
+  const auto hop = trajectory::make_trajectory(tall);
+  const auto m = model::make_model(test::helicopter("bo105"), core::knots_to_mps(60.0));
+  inverse::SolveOptions newton;
+  newton.method = inverse::Method::kLo;
+  inverse::SolveOptions slsqp = newton;
+  slsqp.lo_solver = inverse::LoOptions::StepSolver::kSlsqp;
+  const auto a = inverse::solve(m, *hop, test::sideslip(), newton);
+  const auto b = inverse::solve(m, *hop, test::sideslip(), slsqp);
+  ASSERT_EQ(a.status, core::SolverStatus::kSaturated) << a.message;
+  ASSERT_EQ(b.status, core::SolverStatus::kSaturated) << b.message;
+  EXPECT_EQ(b.failed_control, a.failed_control);
+  EXPECT_EQ(b.failure_time_s, a.failure_time_s);
+  EXPECT_TRUE(b.metrics.within_limits);
+  EXPECT_FALSE(a.fast_controls.size() == 0);
 }

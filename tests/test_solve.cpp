@@ -171,15 +171,18 @@ class FailingAfter {
 
 TEST(Solve, AVerificationThatFailsMakesTheResultFailWithItsTime) {
   constexpr std::uint64_t kPlenty = 1'000'000'000;
+  // The verification flown on its own after the solve (not the fast problem's flight kept).
+  inverse::SolveOptions independent;
+  independent.tss.reuse_fast_flight = false;
   const FailingAfter counting(bo105(), kPlenty, FailingAfter::How::kReturnNaN);
-  const auto reference = inverse::solve(counting, hop(), kZeroSideslip, {});
+  const auto reference = inverse::solve(counting, hop(), kZeroSideslip, independent);
   ASSERT_TRUE(reference.ok()) << reference.message;
   const std::uint64_t used = kPlenty - counting.remaining();
   const std::uint64_t before_verification = used - reference.stats.verification.rhs_evaluations;
   // RK4 spends 4 evaluations a step of 1/32 s: 320 good steps reach t = 10 s, and the next
   // step's state is NaN.
   const FailingAfter failing(bo105(), before_verification + 4 * 320, FailingAfter::How::kReturnNaN);
-  const auto r = inverse::solve(failing, hop(), kZeroSideslip, {});
+  const auto r = inverse::solve(failing, hop(), kZeroSideslip, independent);
   EXPECT_FALSE(r.ok());
   EXPECT_EQ(r.status, core::SolverStatus::kVerificationFailed);
   EXPECT_FALSE(r.verification.ok);

@@ -191,3 +191,58 @@ TEST(TssSolver, CvodeVerificationAgreesWithRk4) {
   EXPECT_LT(worst, 1e-3);  // m: RK4 at 1/32 s against CVODE at 1e-10
   EXPECT_LT(b.metrics.max_position_error_m, 1.0);
 }
+
+// Fresh Jacobians (forward differences at every Newton iterate and every SLSQP point) solve
+// the same problems as the carried, secant-updated ones: the same flight to the solvers'
+// tolerances, at a higher cost.
+TEST(TssSolver, FreshJacobiansFlyTheSameHopAtAHigherCost) {
+  inverse::TssOptions fresh;
+  fresh.jacobian_update = numerics::JacobianUpdate::kFresh;
+  const auto hop = trajectory::make_trajectory(trajectory::HurdleHop{});
+  const auto a = fly("bo105", hop, test::sideslip(), defaults());
+  const auto b = fly("bo105", hop, test::sideslip(), fresh);
+  ASSERT_TRUE(a.result.ok());
+  ASSERT_TRUE(b.result.ok()) << b.result.message;
+  double worst = 0.0;
+  for (std::size_t k = 0; k < a.result.flown.size(); ++k) {
+    worst = std::max(worst, (core::position_I(a.result.flown.state[k]) -
+                             core::position_I(b.result.flown.state[k]))
+                                .norm());
+  }
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_GT(b.result.stats.rhs_total(), a.result.stats.rhs_total());
+}
+
+// The drift-corrected scheme keeps the fast problem's converged integrations as the verifying
+// flight (TssOptions::reuse_fast_flight). It must be that flight: an independent replay of
+// the computed controls from the initial state (sim::simulate, as the independent
+// verification flies it) gives the same states, and the independent verification the same
+// result.
+TEST(TssSolver, TheReusedFastFlightIsTheVerifyingFlight) {
+  for (const char* heli : test::kHelicopters) {
+    const auto hop = trajectory::make_trajectory(trajectory::HurdleHop{});
+    const auto reused = fly(heli, hop, test::sideslip(), defaults());
+    ASSERT_TRUE(reused.result.ok()) << heli << ": " << reused.result.message;
+    EXPECT_EQ(reused.result.stats.verification.rhs_evaluations, 0u);
+    const auto replay = sim::simulate(*reused.model, reused.trim.state,
+                                      inverse::computed_controls(reused.result), 0.0, 30.0);
+    ASSERT_EQ(replay.size(), reused.result.flown.size()) << heli;
+    double worst = 0.0;
+    for (std::size_t k = 0; k < replay.size(); ++k) {
+      EXPECT_EQ(replay.time_s[k], reused.result.flown.time_s[k]);
+      worst = std::max(worst, (core::position_I(replay.state[k]) -
+                               core::position_I(reused.result.flown.state[k]))
+                                  .norm());
+      if (k + 1 < replay.size()) {
+        EXPECT_EQ(replay.control[k], reused.result.flown.control[k]) << heli << " k = " << k;
+      }
+    }
+    EXPECT_LT(worst, 1e-9) << heli;
+    inverse::TssOptions independent;
+    independent.reuse_fast_flight = false;
+    const auto flown_again = fly(heli, hop, test::sideslip(), independent);
+    EXPECT_GT(flown_again.result.stats.verification.rhs_evaluations, 0u);
+    EXPECT_EQ(flown_again.metrics.max_position_error_m, reused.metrics.max_position_error_m);
+    EXPECT_EQ(flown_again.result.flown.state.back(), reused.result.flown.state.back());
+  }
+}

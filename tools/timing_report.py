@@ -1,9 +1,12 @@
 #!/usr/bin/env python3
 """Timing report: each method on the shipped maneuvers, several repetitions, medians.
 
-Usage: python3 tools/timing_report.py [--repeat N] [--out DIR] [MANEUVER.yaml ...]
+Usage: python3 tools/timing_report.py [--repeat N] [--out DIR] [--pairs] [MANEUVER.yaml ...]
 Writes DIR/timing.md and DIR/timing.csv (default DIR: current directory) and prints the
 Markdown table. CPU time is the command's own report (solve + verification, process CPU).
+--pairs instead prints the LO/TSS comparison of the paper in three pairs (the paper's, the
+accelerated and the cross pair), from one run of build/release/bench/tss_bench: medians of
+N repetitions in the same process.
 """
 import argparse
 import json
@@ -27,6 +30,41 @@ def measure(maneuver, method, repeat):
     return statistics.median(cpu), report
 
 
+BENCH = ROOT / "build/release/bench/tss_bench"
+# (label, LO benchmark, TSS benchmark, what it compares)
+PAIRS = [
+    ("paper's pair", "BM_PaperLo", "BM_TssFresh", "LO as published (SLSQP, forward differences) vs TSS with fresh Jacobians"),
+    ("accelerated pair", "BM_Lo", "BM_TssDrift", "Newton LO vs TSS, both with carried Broyden-updated Jacobians"),
+    ("cross pair", "BM_PaperLo", "BM_TssDrift", "LO as published vs the accelerated TSS"),
+]
+PAPER = {"HurdleHop": (38.1, 3.0), "SideStep": (23.6, 1.7)}  # the paper's LO and TSS CPU, s
+
+
+def pairs(repeat):
+    names = sorted({n for _, lo, tss, _ in PAIRS for n in (lo, tss)})
+    filt = "^(" + "|".join(f"{n}_(HurdleHop|SideStep)" for n in names) + ")$"
+    out = subprocess.run([str(BENCH), f"--benchmark_filter={filt}", f"--benchmark_repetitions={repeat}",
+                          "--benchmark_report_aggregates_only=true", "--benchmark_format=json"],
+                         capture_output=True, text=True, check=True)
+    data = json.loads(out.stdout)
+    median = {}
+    for b in data["benchmarks"]:
+        if b.get("aggregate_name") == "median":
+            median[b["run_name"]] = (b["cpu_time"], b.get("rhs_evaluations", float("nan")),
+                                     b.get("forward_sims", float("nan")))
+    lines = [f"Median of {repeat} repetitions in one run of tss_bench (CPU ms; derivative evaluations; forward-simulation equivalents).", "",
+             "| pair | maneuver | LO CPU (ms) | LO evaluations | TSS CPU (ms) | TSS evaluations | LO/TSS CPU | LO/TSS evaluations | paper LO/TSS |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for label, lo, tss, _ in PAIRS:
+        for m, (p_lo, p_tss) in PAPER.items():
+            a, b = median[f"{lo}_{m}"], median[f"{tss}_{m}"]
+            lines.append(f"| {label} | {m} | {a[0]:.2f} | {a[1]:.0f} ({a[2]:.1f}) | {b[0]:.2f} | {b[1]:.0f} ({b[2]:.1f}) | "
+                         f"{a[0] / b[0]:.1f} | {a[1] / b[1]:.1f} | {p_lo / p_tss:.1f} |")
+    lines.append("")
+    lines += [f"- {label}: {what}." for label, _, _, what in PAIRS]
+    print("\n".join(lines))
+
+
 def fmt_ratio(row):
     return "" if row["lo_over_tss"] is None else f"{row['lo_over_tss']:.2f}"
 
@@ -35,8 +73,12 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--out", default=".")
+    parser.add_argument("--pairs", action="store_true", help="the LO/TSS pairs from tss_bench")
     parser.add_argument("maneuvers", nargs="*")
     args = parser.parse_args()
+    if args.pairs:
+        pairs(args.repeat)
+        return
     maneuvers = [pathlib.Path(m) for m in args.maneuvers] or sorted((ROOT / "data/maneuvers").glob("*.yaml"))
     rows = []
     for m in maneuvers:

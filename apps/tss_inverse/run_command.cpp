@@ -52,12 +52,16 @@ class ProgressBar {
 
 int run_command(int argc, char** argv) {
   CLI::App app{"Inverse simulation of a rotorcraft maneuver", "tss_inverse"};
-  std::string maneuver_path, csv_path, report_path, method;
+  std::string maneuver_path, csv_path, report_path, method, lo_solver;
   bool drift = false, no_drift = false, quiet = false;
   app.add_option("maneuver", maneuver_path, "maneuver YAML file")->required();
   app.add_option("-o,--output", csv_path, "CSV output (default: <stem>.csv)");
   app.add_option("--method", method, "tss | lo | integration (overrides solver.method)")
       ->check(CLI::IsMember({"tss", "lo", "integration"}));
+  app.add_option(
+         "--lo-solver", lo_solver,
+         "newton | slsqp: how lo and integration solve each step (overrides solver.lo_solver)")
+      ->check(CLI::IsMember({"newton", "slsqp"}));
   auto* d = app.add_flag("--drift-correction", drift,
                          "each slow interval starts from the simulated state");
   auto* nd = app.add_flag("--no-drift-correction", no_drift, "the paper's open-loop scheme");
@@ -80,6 +84,8 @@ int run_command(int argc, char** argv) {
   if (method == "tss") m.solver.method = inverse::Method::kTss;
   if (method == "lo") m.solver.method = inverse::Method::kLo;
   if (method == "integration") m.solver.method = inverse::Method::kIntegration;
+  if (lo_solver == "newton") m.solver.lo_solver = inverse::LoOptions::StepSolver::kNewton;
+  if (lo_solver == "slsqp") m.solver.lo_solver = inverse::LoOptions::StepSolver::kSlsqp;
   if (drift) m.solver.tss.drift_correction = true;
   if (no_drift) m.solver.tss.drift_correction = false;
   if (std::string why;

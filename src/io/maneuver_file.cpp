@@ -278,7 +278,7 @@ void parse_solver_section(const Context& c, const YAML::Node& s, Maneuver& m) {
       {"method", "slow_step", "fast_intervals", "integration_step", "lo_delay", "drift_correction",
        "drift_bandwidth", "predictor", "neglect_fast_control_forces", "attitude_filter_frequency",
        "attitude_filter_damping", "attitude_filter_lead", "fast_rate_time", "integrator",
-       "jacobian_update"},
+       "jacobian_update", "lo_solver"},
       "solver");
   auto& o = m.solver.tss;
   m.solver.method =
@@ -320,6 +320,10 @@ void parse_solver_section(const Context& c, const YAML::Node& s, Maneuver& m) {
     if (o.fast_rate_time_s < 0.0)
       c.r.fail(s["fast_rate_time"], "solver.fast_rate_time: must not be negative");
   }
+  m.solver.lo_solver = choice(c, s, "lo_solver", "solver.lo_solver",
+                              {{"newton", inverse::LoOptions::StepSolver::kNewton},
+                               {"slsqp", inverse::LoOptions::StepSolver::kSlsqp}},
+                              m.solver.lo_solver);
   o.predictor = choice(
       c, s, "predictor", "solver.predictor",
       {{"helix", inverse::SlowPredictor::kCubicHelix}, {"rk4", inverse::SlowPredictor::kRk4}},

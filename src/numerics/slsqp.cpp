@@ -50,6 +50,9 @@ Slsqp::Slsqp(int unknowns, int equalities, int inequalities, SlsqpProblem& probl
                                                  &Impl::inequalities, impl_.get(), in_tol.data()));
   }
   Impl::check(nlopt_set_xtol_rel(impl_->opt, settings.relative_x_tolerance));
+  if (settings.relative_f_tolerance > 0.0) {
+    Impl::check(nlopt_set_ftol_rel(impl_->opt, settings.relative_f_tolerance));
+  }
 }
 
 Slsqp::~Slsqp() = default;

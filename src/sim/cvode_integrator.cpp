@@ -7,7 +7,9 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <cstdlib>
 #include <cstring>
+#include <string>
 
 namespace tss::sim {
 
@@ -23,6 +25,11 @@ struct CvodeIntegrator::Impl {
   void* memory = nullptr;
   double t = 0.0;
   bool initialised = false;
+  std::string error;  // CVODE's last error message, kept for ours instead of printed
+
+  static void on_error(int, const char*, const char*, char* message, void* user) {
+    static_cast<Impl*>(user)->error = message;
+  }
 
   static int f(sunrealtype, N_Vector y_in, N_Vector ydot, void* user) {
     auto* self = static_cast<Impl*>(user);
@@ -63,6 +70,7 @@ void CvodeIntegrator::reset(double t0, const double* x0) {
     CVodeSetLinearSolver(impl_->memory, impl_->solver, impl_->jacobian);
     CVodeSetUserData(impl_->memory, impl_.get());
     CVodeSetMaxNumSteps(impl_->memory, impl_->options.max_steps_per_call);
+    CVodeSetErrHandlerFn(impl_->memory, &Impl::on_error, impl_.get());
     impl_->initialised = true;
   } else {
     CVodeReInit(impl_->memory, t0, impl_->y);
@@ -81,7 +89,10 @@ bool CvodeIntegrator::advance(double t_end, const core::Control& u, double* x_ou
   impl_->t = t_reached;
   std::memcpy(x_out, N_VGetArrayPointer(impl_->y), sizeof(double) * impl_->size);
   if (flag < 0) {
-    message_ = std::string("CVODE failed: ") + CVodeGetReturnFlagName(flag);
+    char* name = CVodeGetReturnFlagName(flag);  // malloc'ed by SUNDIALS: ours to free
+    message_ = std::string("CVODE failed: ") + name;
+    std::free(name);
+    if (!impl_->error.empty()) message_ += " (" + impl_->error + ")";
     return false;
   }
   return true;

@@ -6,6 +6,8 @@
 // warm-started from the previous sub-interval; by default the Jacobian is carried over from
 // the previous sub-interval and recomputed when a step stalls. The model's internal states
 // ride along in the integrations. Fixed-size types only: no heap allocation.
+#include <vector>
+
 #include "tss/core/solver_status.hpp"
 #include "tss/inverse/command_spline.hpp"
 #include "tss/inverse/options.hpp"
@@ -33,12 +35,24 @@ class FastProblem {
   using Result = FastResult<Model::kStateSize>;
 
   FastProblem(sim::CountedDynamics<Model>& dynamics, const TssOptions& options)
-      : f_(dynamics), options_(options) {}
+      : f_(dynamics), options_(options) {
+    flight_.resize(static_cast<std::size_t>(options.rk4_steps_per_fast_interval()));
+  }
+
+  // The RK4 steps of the last solve's converged integration: the state at the start of each
+  // step and the control held over it. In the drift-corrected scheme this is the verifying
+  // flight of the sub-interval, bit for bit.
+  struct FlownStep {
+    State state;
+    core::Control control;
+  };
+  const std::vector<FlownStep>& flight() const { return flight_; }
 
   // Full-model state at t0 + delta_t from x0 with fast controls u_F and the collective of
-  // the command spline (held over each RK4 step at its mid-step value).
+  // the command spline (held over each RK4 step at its mid-step value); `record` keeps the
+  // steps in flight().
   State integrate(const State& x0, double t0, const CommandSpline& commands,
-                  const core::Vector3<double>& fast) {
+                  const core::Vector3<double>& fast, bool record = false) {
     const int n = options_.rk4_steps_per_fast_interval();
     const double h = options_.integration_step_s;
     State x = x0;
@@ -46,6 +60,7 @@ class FastProblem {
       const double collective = commands.collective(t0 + (k + 0.5) * h);
       core::Control u;
       u << fast(0), fast(1), collective, fast(2);
+      if (record) flight_[static_cast<std::size_t>(k)] = {x, u};
       x = sim::rk4_step(f_, x, u, h);
     }
     return x;
@@ -67,7 +82,7 @@ class FastProblem {
     has_previous_ = true;
     const auto outcome = numerics::solve_newton<3>(
         [&](const core::Vector3<double>& u, bool probe) {
-          const State x = integrate(x0, t0, commands, u);
+          const State x = integrate(x0, t0, commands, u, !probe);
           if (!probe) x_end = x;
           return residual(x, target_attitude, target_rate);
         },
@@ -103,6 +118,7 @@ class FastProblem {
   numerics::NewtonJacobian<3> jacobian_;  // carried from sub-interval to sub-interval
   core::Vector3<double> previous_ = core::Vector3<double>::Zero();  // solution before the guess
   bool has_previous_ = false;
+  std::vector<FlownStep> flight_;  // sized once: one entry per RK4 step of delta_t
 };
 
 }  // namespace tss::inverse

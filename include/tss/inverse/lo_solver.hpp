@@ -5,13 +5,15 @@
 //    desired ones a look-ahead delta_tau = 0.5 s later with the controls held over it;
 //  - the classic integration method (Hess et al., Thomson and Bradley): the same with the
 //    outputs matched at the end of the step (delta_tau = delta_t).
-// Each step is a square 4x4 system solved by the shared Newton solver (numerics/newton.hpp)
+// Each step is a square 4x4 system solved by the shared Newton solver (numerics/newton.hpp),
+// or, as the paper's LO was, minimised by SLSQP (inverse/lo_slsqp_step.hpp),
 // with the same forward differences, Jacobian reuse, tolerances and RK4 as the two-timescale
 // method; a step whose solution leaves the control limits is reported as saturation, not
 // clamped.
 #include <cmath>
 #include <string>
 
+#include "tss/inverse/lo_slsqp_step.hpp"
 #include "tss/inverse/options.hpp"
 #include "tss/inverse/result.hpp"
 #include "tss/inverse/verification.hpp"
@@ -26,6 +28,16 @@ namespace tss::inverse {
 
 template <model::RotorcraftModel Model>
 class LoSolver {
+  // One step's solution, whichever solver found it.
+  struct StepOutcome {
+    core::SolverStatus status = core::SolverStatus::kMaxIterations;
+    core::Control u = core::Control::Zero();
+    OutputError residual = OutputError::Zero();
+    int iterations = 0;
+    const char* counted = "";  // what `iterations` counts
+    int violated = -1;         // a control outside (Newton) or on (SLSQP) its limits
+  };
+
  public:
   LoSolver(const Model& model, const trajectory::DesiredTrajectory& desired,
            const Constraint& constraint, const LoOptions& options)
@@ -71,40 +83,54 @@ class LoSolver {
     // tolerance-level chatter in the controls (8.3 sign changes/s on the slalom instead of
     // 0.95), so each of its steps starts afresh from the last controls.
     const bool carry_over = options_.delay_s > options_.step_s * (1.0 + 1e-9);
+    LoSlsqpStep<Model> slsqp(f, options_, constraint_);
+    const bool newton = options_.step_solver == LoOptions::StepSolver::kNewton;
     for (int k = 0; k < steps; ++k) {
       const double t = k * options_.step_s;
       const auto des = desired_.at(t + options_.delay_s);
-      // Linear extrapolation from the two previous steps starts Newton closer (as in the
-      // fast problem).
-      const core::Control start = carry_over && k > 0 ? core::Control(2.0 * u - u_before) : u;
-      numerics::NewtonJacobian<4> this_step_only;
-      const auto outcome = numerics::solve_newton<4>(
-          [&](const core::Control& uk, bool) {
-            return output_error(sim::rk4_steps(f, x, uk, h, look_ahead), des.position);
-          },
-          start, settings, carry_over ? jacobian : this_step_only);
-      result.stats.newton_iterations += outcome.iterations;
-      const int violated = model_.limits().first_violation(outcome.x, 1e-9);
-      if (outcome.status != core::SolverStatus::kConverged || violated >= 0) {
-        result.status = outcome.status != core::SolverStatus::kConverged
-                            ? outcome.status
-                            : core::SolverStatus::kSaturated;
+      StepOutcome step;
+      if (newton) {
+        // Linear extrapolation from the two previous steps starts Newton closer (as in the
+        // fast problem).
+        const core::Control start = carry_over && k > 0 ? core::Control(2.0 * u - u_before) : u;
+        numerics::NewtonJacobian<4> this_step_only;
+        const auto outcome = numerics::solve_newton<4>(
+            [&](const core::Control& uk, bool) {
+              return look_ahead_output_error(sim::rk4_steps(f, x, uk, h, look_ahead), des.position,
+                                             constraint_);
+            },
+            start, settings, carry_over ? jacobian : this_step_only);
+        result.stats.newton_iterations += outcome.iterations;
+        step = {outcome.status,      outcome.x,
+                outcome.residual,    outcome.iterations,
+                "Newton iterations", model_.limits().first_violation(outcome.x, 1e-9)};
+        if (step.status == core::SolverStatus::kConverged && step.violated >= 0)
+          step.status = core::SolverStatus::kSaturated;
+      } else {
+        const auto outcome = slsqp.solve(x, des.position, u);  // warm start: the last controls
+        result.stats.slow_evaluations += outcome.evaluations;
+        step = {outcome.status,      outcome.u,           outcome.residual,
+                outcome.evaluations, "SLSQP evaluations", outcome.bound_control};
+      }
+      if (step.status != core::SolverStatus::kConverged) {
+        result.status = step.status;
         result.failure_time_s = t;
         result.end_time_s = t;
         if (result.status == core::SolverStatus::kSaturated) {
-          result.failed_control = violated;
+          const int c = step.violated;
+          result.failed_control = c;
           result.message =
-              saturation_message(t, violated, outcome.x(violated), model_.limits().min(violated),
-                                 model_.limits().max(violated));
+              saturation_message(t, c, step.u(c), model_.limits().min(c), model_.limits().max(c));
         } else {
           result.message = "no convergence at t = " + std::to_string(t) + " s: output residual " +
-                           std::to_string(outcome.residual.template lpNorm<Eigen::Infinity>()) +
-                           " after " + std::to_string(outcome.iterations) + " Newton iterations";
+                           std::to_string(step.residual.template lpNorm<Eigen::Infinity>()) +
+                           " after " + std::to_string(step.iterations) + " " + step.counted;
         }
         break;
       }
+      const core::Control outcome_u = step.u;
       u_before = u;
-      u = outcome.x;
+      u = outcome_u;
       result.fast_controls.push_back(t, u);
       x = sim::rk4_steps(f, x, u, h, per_step);
       result.end_time_s = t + options_.step_s;
@@ -118,18 +144,6 @@ class LoSolver {
   }
 
  private:
-  Eigen::Matrix<double, 4, 1> output_error(const State& x,
-                                           const core::Vector3<double>& R_des) const {
-    Eigen::Matrix<double, 4, 1> e;
-    e.head<3>() = core::position_I(x) - R_des;
-    if (constraint_.kind == ExtraCondition::kHeading) {
-      e(3) = x(core::kPsi) - constraint_.value_rad;
-    } else {
-      e(3) = model::sideslip_rad(x) - constraint_.value_rad;
-    }
-    return e;
-  }
-
   const Model& model_;
   const trajectory::DesiredTrajectory& desired_;
   Constraint constraint_;

@@ -54,8 +54,18 @@ struct TssOptions {
   // every SLSQP point (the textbook method, for comparisons).
   numerics::JacobianUpdate jacobian_update = numerics::JacobianUpdate::kCarried;
   sim::Integrator verification_integrator = sim::Integrator::kRk4;
+  // Drift-corrected scheme with RK4: the fast problem's converged integration of each
+  // sub-interval starts from the flown state with the final controls, so it IS the verifying
+  // flight of that sub-interval; keep it instead of flying it again (bit-identical, one
+  // forward simulation cheaper). false: fly the verification independently afterwards.
+  bool reuse_fast_flight = true;
 
   double fast_step_s() const { return slow_step_s / fast_intervals; }
+  // Whether the verifying flight is the fast problem's (see reuse_fast_flight).
+  bool verification_reuses_fast_flight() const {
+    return reuse_fast_flight && drift_correction &&
+           verification_integrator == sim::Integrator::kRk4;
+  }
   int rk4_steps_per_fast_interval() const {
     return static_cast<int>(std::lround(fast_step_s() / integration_step_s));
   }
@@ -108,6 +118,10 @@ struct LoOptions {
   double delay_s = 0.5;                    // delta_tau; equal to step_s: integration method
   double position_tolerance_m = 1e-6;      // Newton stop on the output residual (m, rad)
   int max_newton_iterations = 20;
+  // How each step's 4x4 problem is solved: Newton on the square system (default), or as the
+  // paper's LO was, SLSQP minimising the squared output error within the control limits
+  // (inverse/lo_slsqp_step.hpp).
+  enum class StepSolver { kNewton, kSlsqp } step_solver = StepSolver::kNewton;
   // carried (default): Jacobian reused from step to step with Broyden updates; fresh: forward
   // differences at every Newton iterate. The integration method always uses a per-step one.
   numerics::JacobianUpdate jacobian_update = numerics::JacobianUpdate::kCarried;

@@ -32,9 +32,17 @@ class QuasiSteadyBalance {
   // Chord steps: the linear-aero model needs one; a nonlinear model converges linearly.
   static constexpr int kMaxSteps = 3;
 
+  // jacobian_update: kFresh differences the Jacobian at every Newton iterate (the textbook
+  // method); otherwise the chord Jacobian of prepare() serves the whole interval.
   QuasiSteadyBalance(sim::CountedDynamics<Model>& dynamics, const State& trim_state,
-                     const core::Control& trim_control, bool neglect_fast_control_forces)
-      : f_(dynamics), trim_control_(trim_control), neglect_(neglect_fast_control_forces) {
+                     const core::Control& trim_control, bool neglect_fast_control_forces,
+                     numerics::JacobianUpdate jacobian_update = numerics::JacobianUpdate::kFixed)
+      : f_(dynamics),
+        trim_control_(trim_control),
+        neglect_(neglect_fast_control_forces),
+        update_(jacobian_update == numerics::JacobianUpdate::kFresh
+                    ? numerics::JacobianUpdate::kFresh
+                    : numerics::JacobianUpdate::kFixed) {
     guess_ << trim_control(core::kDeltaA), trim_control(core::kDeltaB), trim_control(core::kDeltaP);
     guess_.template tail<kInternal>() = trim_state.template tail<kInternal>();
   }
@@ -59,7 +67,8 @@ class QuasiSteadyBalance {
     numerics::NewtonSettings settings;
     settings.max_iterations = kMaxSteps;
     settings.tolerance = kTolerance;
-    settings.update = numerics::JacobianUpdate::kFixed;
+    settings.update = update_;
+    settings.finite_difference_step = 1e-6;
     const auto outcome = numerics::solve_newton<kUnknowns>(
         [&](const Unknowns& w, bool) { return residual(x, z, w, &xdot); }, guess_, settings,
         jacobian_);
@@ -108,6 +117,7 @@ class QuasiSteadyBalance {
   sim::CountedDynamics<Model>& f_;
   core::Control trim_control_;
   bool neglect_;
+  numerics::JacobianUpdate update_;
   Unknowns guess_;  // trim fast controls and internal states: where every solve starts
   numerics::NewtonJacobian<kUnknowns> jacobian_;
 };

@@ -63,7 +63,8 @@ class SlowProblem : private numerics::SlsqpProblem {
       : f_(dynamics),
         options_(options),
         constraint_(constraint),
-        balance_(dynamics, trim_state, trim_control, options.neglect_fast_control_forces),
+        balance_(dynamics, trim_state, trim_control, options.neglect_fast_control_forces,
+                 options.jacobian_update),
         slsqp_(4, 4, 6, *this, kSlsqpSettings) {}
 
   // The optimizer holds a reference to this object.

@@ -16,6 +16,8 @@ struct SolveOptions {
   TssOptions tss;
   double lo_delay_s = 0.5;  // LO's look-ahead delta_tau (the integration method: delta_t)
   int lo_max_newton_iterations = 20;
+  // LO and integration steps: Newton (default) or SLSQP as the paper's LO (lo_slsqp_step.hpp).
+  LoOptions::StepSolver lo_solver = LoOptions::StepSolver::kNewton;
   ProgressCallback progress;  // optional: (time done, total time) as the solve advances
 
   // The baselines' options as the method runs them.
@@ -26,6 +28,7 @@ struct SolveOptions {
     lo.delay_s = method == Method::kIntegration ? lo.step_s : lo_delay_s;
     lo.position_tolerance_m = tss.position_tolerance_m;
     lo.max_newton_iterations = lo_max_newton_iterations;
+    lo.step_solver = lo_solver;
     lo.jacobian_update = tss.jacobian_update;
     lo.verification_integrator = tss.verification_integrator;
     return lo;

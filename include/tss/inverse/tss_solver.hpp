@@ -61,13 +61,24 @@ class TssSolver {
     result.commands.reserve(static_cast<std::size_t>(intervals) + 2);
     result.slow.reserve(intervals);
     result.fast_controls.reserve(static_cast<std::size_t>(intervals) * options_.fast_intervals + 1);
+    x_end_ = x0;
+    if (options_.verification_reuses_fast_flight()) {
+      result.flown.internal_size = model::internal_state_size_v<Model>;
+      result.flown.reserve(static_cast<std::size_t>(intervals) * options_.fast_intervals *
+                               options_.rk4_steps_per_fast_interval() +
+                           1);
+    }
     if (options_.drift_correction) {
       solve_interleaved(x0, u0, z0, intervals, result);
     } else {
       solve_paper_scheme(x0, u0, z0, intervals, result);
     }
-    inverse::verify(model_, x0, options_.integration_step_s, options_.verification_integrator,
-                    result);
+    if (options_.verification_reuses_fast_flight()) {
+      close_reused_flight(x_end_, result);
+    } else {
+      inverse::verify(model_, x0, options_.integration_step_s, options_.verification_integrator,
+                      result);
+    }
     return result;
   }
 
@@ -126,21 +137,26 @@ class TssSolver {
     for (int i = 0; i < intervals; ++i) {
       const double t0 = i * dt;
       SlowControl z_next = z_now;
+      bool next_solved = false;
       if (i + 1 < intervals) {
         double c0 = phase_seconds_now();
         const SlowStart predicted =
             slow.predict_end({core::position_I(x), core::velocity_I(x)}, z_now);
         result.stats.slow.cpu_seconds += phase_seconds_now() - c0;
-        if (!solve_interval(i + 1, predicted, z_now, z_next)) break;
+        next_solved = solve_interval(i + 1, predicted, z_now, z_next);
+      }
+      if (next_solved) {
         result.commands.push_node(0.5 * (z_now + z_next), (z_next - z_now) / dt);
       } else {
+        // The last interval, or the next one failed (its failure is recorded): this interval
+        // is still flown, on a command that ends level, so that the results reach the failure.
         result.commands.push_node(z_now, SlowControl::Zero());
       }
       const double c0 = phase_seconds_now();
       const bool fast_ok = fly_fast_intervals(fast, filter, t0, x, u_fast, result);
       result.stats.fast.cpu_seconds += phase_seconds_now() - c0;
       result.end_time_s = fast_ok ? t0 + dt : result.failure_time_s;
-      if (!fast_ok) break;
+      if (!fast_ok || (!next_solved && i + 1 < intervals)) break;
       z_now = z_next;
     }
     result.stats.slow.rhs_evaluations = slow_f.evaluations();
@@ -216,8 +232,11 @@ class TssSolver {
       const auto fr = fast.solve(x, tk, result.commands, filter.attitude(), filter.rate(), u_fast);
       result.stats.newton_iterations += fr.iterations;
       if (fr.status != core::SolverStatus::kConverged) {
+        // The first failure in time is the one reported (a later slow interval's may have
+        // been recorded already).
         result.status = fr.status;
         result.failure_time_s = tk;
+        result.failed_control = -1;
         if (fr.violated_control >= 0) {
           const int role = fr.violated_control;
           const int idx = role == core::kDeltaA ? 0 : role == core::kDeltaB ? 1 : 2;
@@ -234,10 +253,32 @@ class TssSolver {
       core::Control u;
       u << u_fast(0), u_fast(1), 0.0, u_fast(2);
       result.fast_controls.push_back(tk, u);
+      if (!slow_from_ideal && options_.verification_reuses_fast_flight()) {
+        const double h_eta = options_.integration_step_s;
+        const auto& steps = fast.flight();
+        for (std::size_t j = 0; j < steps.size(); ++j)
+          result.flown.push_back(tk + static_cast<double>(j) * h_eta, steps[j].state,
+                                 steps[j].control);
+      }
       x = fr.end_state;
+      x_end_ = x;
     }
     if (progress_) progress_(t0 + options_.slow_step_s, desired_.duration_s());
     return true;
+  }
+
+  // The verifying flight kept from the fast problem: its last sample (the state where the
+  // controls end, with the control the history holds there, as sim::simulate would record),
+  // and the outcome. The fast problem failed on any non-finite state before it got here.
+  void close_reused_flight(const State& x_end, InverseResult& result) const {
+    const double h = options_.integration_step_s;
+    result.flown.push_back(result.end_time_s, x_end,
+                           computed_controls(result)(result.end_time_s + 0.5 * h));
+    result.flown.rhs_evaluations = 0;
+    result.flown.ok = x_end.allFinite();
+    result.verification.integrator = sim::Integrator::kRk4;
+    result.verification.ok = result.flown.ok;
+    result.verification.message = result.flown.ok ? "" : "non-finite state at the end";
   }
 
   bool record_slow_failure(const SlowSolution& sol, double t0, InverseResult& result) {
@@ -268,6 +309,7 @@ class TssSolver {
   Constraint constraint_;
   TssOptions options_;
   ProgressCallback progress_;
+  State x_end_ = State::Zero();  // where the flown sub-intervals have got to
 };
 
 }  // namespace tss::inverse

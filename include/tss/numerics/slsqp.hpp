@@ -21,6 +21,7 @@ class SlsqpProblem {
 struct SlsqpSettings {
   double relative_x_tolerance = 1e-12;
   double constraint_tolerance = 1e-10;  // every equality and inequality
+  double relative_f_tolerance = 0.0;    // 0: off
 };
 
 enum class SlsqpStop {

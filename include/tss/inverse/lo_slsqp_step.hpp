@@ -1,0 +1,135 @@
+#pragma once
+// One step of local optimization as published (the paper's ref. 18): the controls held over
+// the look-ahead delta_tau minimise the squared output error at t + delta_tau,
+//   J(u) = 1/2 |e(u)|^2,  e = (R_N, R_E, R_D at t + delta_tau - desired (m), beta - beta_spec
+//   or psi - psi_spec (rad, weight 1: a radian counts as a metre, as in the Newton variant's
+//   tolerance)),
+// within the control limits (bounds), by SLSQP with forward-difference gradients (one
+// look-ahead integration per control), warm-started from the previous step's controls. It
+// stops when |e|_inf meets the Newton variant's tolerance, or on SLSQP's relative
+// tolerances; what it returns is judged by the residual alone.
+#include <cmath>
+
+#include "tss/core/solver_status.hpp"
+#include "tss/inverse/options.hpp"
+#include "tss/model/model_concept.hpp"
+#include "tss/model/rigid_body.hpp"
+#include "tss/numerics/slsqp.hpp"
+#include "tss/sim/counted_dynamics.hpp"
+#include "tss/sim/rk4.hpp"
+
+namespace tss::inverse {
+
+using OutputError = Eigen::Matrix<double, 4, 1>;
+
+// Output error of the look-ahead methods at state x: position against R_des (m) and the extra
+// condition (rad).
+template <typename State>
+OutputError look_ahead_output_error(const State& x, const core::Vector3<double>& R_des,
+                                    const Constraint& constraint) {
+  OutputError e;
+  e.head<3>() = core::position_I(x) - R_des;
+  e(3) = (constraint.kind == ExtraCondition::kHeading ? x(core::kPsi) : model::sideslip_rad(x)) -
+         constraint.value_rad;
+  return e;
+}
+
+template <model::RotorcraftModel Model>
+class LoSlsqpStep : private numerics::SlsqpProblem {
+ public:
+  using State = model::StateOf<Model>;
+  // SLSQP's own stops: a relative step of 1e-10 in the controls or a relative change of 1e-14
+  // in J; an evaluation budget per step far above what a converging step needs (about 44).
+  static constexpr numerics::SlsqpSettings kSettings{1e-10, 0.0, 1e-14};
+  static constexpr int kMaxEvaluations = 400;
+  static constexpr double kDifferenceStep = 1e-6;  // the Newton variant's forward difference
+
+  struct Outcome {
+    core::SolverStatus status = core::SolverStatus::kMaxIterations;
+    core::Control u = core::Control::Zero();
+    OutputError residual = OutputError::Zero();
+    int evaluations = 0;     // objective evaluations (each with a gradient: 5 integrations)
+    int bound_control = -1;  // a control on its bound when the step does not converge
+  };
+
+  LoSlsqpStep(sim::CountedDynamics<Model>& dynamics, const LoOptions& options,
+              const Constraint& constraint)
+      : f_(dynamics),
+        options_(options),
+        constraint_(constraint),
+        slsqp_(4, 0, 0, *this, kSettings) {
+    const auto& lim = dynamics.model().limits();
+    slsqp_.set_bounds(lim.min.data(), lim.max.data());
+    slsqp_.set_max_evaluations(kMaxEvaluations);
+  }
+  LoSlsqpStep(const LoSlsqpStep&) = delete;
+  LoSlsqpStep& operator=(const LoSlsqpStep&) = delete;
+
+  Outcome solve(const State& x, const core::Vector3<double>& R_des, const core::Control& start) {
+    x_ = &x;
+    R_des_ = R_des;
+    evaluations_ = 0;
+    found_ = false;
+    const auto& lim = f_.model().limits();
+    core::Control u = start.cwiseMax(lim.min).cwiseMin(lim.max);  // SLSQP starts inside
+    const numerics::SlsqpOutcome stop = slsqp_.minimize(u.data());
+    Outcome out;
+    out.evaluations = evaluations_;
+    out.u = found_ ? found_u_ : u;
+    out.residual = found_ ? found_e_ : error(out.u);
+    if (out.residual.template lpNorm<Eigen::Infinity>() < options_.position_tolerance_m) {
+      out.status = core::SolverStatus::kConverged;
+    } else {
+      out.status = stop.stop == numerics::SlsqpStop::kFailure ? core::SolverStatus::kSingular
+                                                              : core::SolverStatus::kMaxIterations;
+      for (int i = 0; i < core::kControlSize && out.bound_control < 0; ++i) {
+        if (out.u(i) <= lim.min(i) + 1e-9 || out.u(i) >= lim.max(i) - 1e-9) out.bound_control = i;
+      }
+      if (out.bound_control >= 0) out.status = core::SolverStatus::kSaturated;
+    }
+    return out;
+  }
+
+ private:
+  OutputError error(const core::Control& u) {
+    const int look_ahead =
+        static_cast<int>(std::lround(options_.delay_s / options_.integration_step_s));
+    return look_ahead_output_error(
+        sim::rk4_steps(f_, *x_, u, options_.integration_step_s, look_ahead), R_des_, constraint_);
+  }
+
+  double objective(const double* x, double* grad) override {
+    ++evaluations_;
+    const core::Control u = Eigen::Map<const core::Control>(x);
+    const OutputError e = error(u);
+    if (e.allFinite() && e.template lpNorm<Eigen::Infinity>() < options_.position_tolerance_m) {
+      found_ = true;
+      found_u_ = u;
+      found_e_ = e;
+      slsqp_.force_stop();
+    }
+    if (grad) {
+      for (int j = 0; j < core::kControlSize; ++j) {
+        core::Control up = u;
+        up(j) += kDifferenceStep;
+        grad[j] = e.dot((error(up) - e) / kDifferenceStep);
+      }
+    }
+    return 0.5 * e.squaredNorm();
+  }
+  void equalities(const double*, double*, double*) override {}
+  void inequalities(const double*, double*, double*) override {}
+
+  sim::CountedDynamics<Model>& f_;
+  const LoOptions& options_;
+  Constraint constraint_;
+  numerics::Slsqp slsqp_;
+  const State* x_ = nullptr;
+  core::Vector3<double> R_des_ = core::Vector3<double>::Zero();
+  int evaluations_ = 0;
+  bool found_ = false;
+  core::Control found_u_ = core::Control::Zero();
+  OutputError found_e_ = OutputError::Zero();
+};
+
+}  // namespace tss::inverse
