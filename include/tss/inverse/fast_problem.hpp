@@ -95,7 +95,7 @@ class FastProblem {
     result.residual_rad = outcome.residual.template lpNorm<Eigen::Infinity>();
     core::Control full;
     full << u(0), u(1), commands.value(t0)(0), u(2);
-    result.violated_control = f_.model().limits().first_violation(full, 1e-9);
+    result.violated_control = f_.model().limits().first_violation(full, model::kLimitTolerance);
     if (result.violated_control == core::kDeltaC) result.violated_control = -1;  // slow side's job
     if (result.status == core::SolverStatus::kConverged && result.violated_control >= 0) {
       result.status = core::SolverStatus::kSaturated;

@@ -101,9 +101,12 @@ class LoSolver {
             },
             start, settings, carry_over ? jacobian : this_step_only);
         result.stats.newton_iterations += outcome.iterations;
-        step = {outcome.status,      outcome.x,
-                outcome.residual,    outcome.iterations,
-                "Newton iterations", model_.limits().first_violation(outcome.x, 1e-9)};
+        step = {outcome.status,
+                outcome.x,
+                outcome.residual,
+                outcome.iterations,
+                "Newton iterations",
+                model_.limits().first_violation(outcome.x, model::kLimitTolerance)};
         if (step.status == core::SolverStatus::kConverged && step.violated >= 0)
           step.status = core::SolverStatus::kSaturated;
       } else {

@@ -54,8 +54,12 @@ class SlowProblem : private numerics::SlsqpProblem {
   // SLSQP's own tolerances: each condition within 1e-10 (m or rad), and a relative step of
   // 1e-12, both well inside what the re-check below accepts.
   static constexpr numerics::SlsqpSettings kSlsqpSettings{1e-12, 1e-10};
-  // Newton steps that may polish a point SLSQP left just short of the tolerance.
+  // Newton steps that may polish a point SLSQP left just short of the tolerance, with the
+  // forward-difference step of their fresh Jacobians.
   static constexpr int kPolishSteps = 4;
+  static constexpr double kPolishDifferenceStep = 1e-7;
+  // Below this mid-interval speed (m/s) sideslip is undefined and the heading is held instead.
+  static constexpr double kSideslipMinSpeedMps = 1.0;
 
   SlowProblem(sim::CountedDynamics<Model>& dynamics, const TssOptions& options,
               const Constraint& constraint, const model::StateOf<Model>& trim_state,
@@ -150,8 +154,8 @@ class SlowProblem : private numerics::SlsqpProblem {
         start_, options_);
     c.position_error = c.prediction.end_position - target_;
     const core::Vector3<double>& v_mid = c.prediction.mid_velocity;
-    // Sideslip is undefined near hover: hold the heading there (below 1 m/s).
-    if (constraint_.kind == ExtraCondition::kHeading || v_mid.norm() < 1.0) {
+    // Sideslip is undefined near hover: hold the heading there.
+    if (constraint_.kind == ExtraCondition::kHeading || v_mid.norm() < kSideslipMinSpeedMps) {
       const double psi_target =
           constraint_.kind == ExtraCondition::kHeading ? constraint_.value_rad : guess_(3);
       c.extra = z(3) - psi_target;
@@ -181,7 +185,7 @@ class SlowProblem : private numerics::SlsqpProblem {
   int violated(const core::Vector3<double>& fast, double collective) const {
     const core::Control u =
         QuasiSteadyBalance<Model>::control_of(SlowControl(collective, 0, 0, 0), fast);
-    return f_.model().limits().first_violation(u, 1e-9);
+    return f_.model().limits().first_violation(u, model::kLimitTolerance);
   }
 
   bool meets_conditions(const Conditions& c, const SlowControl& z) const {
@@ -195,7 +199,7 @@ class SlowProblem : private numerics::SlsqpProblem {
     numerics::NewtonSettings settings;
     settings.max_iterations = kPolishSteps;
     settings.tolerance = options_.position_tolerance_m;
-    settings.finite_difference_step = 1e-7;
+    settings.finite_difference_step = kPolishDifferenceStep;
     settings.update = numerics::JacobianUpdate::kFresh;
     return numerics::solve_newton<4>(
                [&](const SlowControl& zz, bool) { return conditions(zz).equalities(); }, z,

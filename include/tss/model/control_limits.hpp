@@ -7,6 +7,10 @@
 
 namespace tss::model {
 
+// A control within this of its limit counts as inside (native units, rad): the limits are
+// exact numbers, the controls come out of iterations converged to about 1e-9.
+inline constexpr double kLimitTolerance = 1e-9;
+
 struct ControlLimits {
   core::Control min = core::Control::Constant(-1.0);
   core::Control max = core::Control::Constant(1.0);
