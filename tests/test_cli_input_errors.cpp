@@ -41,6 +41,22 @@ std::vector<BadInput> cases() {
        2,
        "YAML syntax error at column"},
       {"EmptyFile", "", {}, "m.yaml", 1, "expected a mapping at the top level"},
+      // A check about a key the file leaves to its default points at the section and says so
+      // (it used to throw from yaml-cpp and print line 0).
+      {"DefaultedSpeedTooLowForTheHop",
+       "model: {builtin: bo105, trim_speed: 30}\n"
+       "trajectory: {kind: hurdle_hop, start: 1, hop_duration: 5, duration: 60}\n"
+       "constraint: {sideslip_deg: 0}\nsolver: {method: integration}\n",
+       {},
+       "m.yaml",
+       2,
+       "trajectory.speed (default 30): desired speed is smaller than the east/down rates"},
+      {"GivenSpeedTooLowForTheHop",
+       "trajectory:\n  kind: hurdle_hop\n  hop_duration: 5\n  speed: 30\n",
+       {},
+       "m.yaml",
+       4,
+       "trajectory.speed: desired speed is smaller than the east/down rates"},
       {"UnknownKey",
        with("  slow_step: 0.25", "  slow_stepp: 0.25"),
        {},

@@ -383,7 +383,10 @@ Maneuver parse_maneuver_document(const std::string& yaml_text, const std::string
     check_duration(c, tr, duration);
     for (double t = 0.0; t <= duration + 1e-9; t += 0.05) m.trajectory->at(t);
   } catch (const trajectory::SpeedBelowRatesError& e) {
-    c.r.fail(tr["speed"], std::string("trajectory.speed: ") + e.what());
+    // Only the kinds with a speed key can get here; the built-in ones default it.
+    const double default_speed =
+        kind == "slalom" ? trajectory::Slalom{}.speed_mps : trajectory::HurdleHop{}.speed_mps;
+    c.r.fail_key(tr, "speed", "trajectory.speed", detail::number_text(default_speed), e.what());
   } catch (const std::domain_error& e) {
     c.r.fail(tr, std::string("trajectory: ") + e.what());
   }

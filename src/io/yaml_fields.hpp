@@ -19,8 +19,11 @@ inline std::string number_text(double v) {
   return text;
 }
 
+// 1-based line of a node; 1 for a node the file does not have (callers with a key that may be
+// defaulted use FieldReader::fail_key, which points at the section instead).
 inline int line_of(const YAML::Node& node) {
-  return node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
+  if (!node.IsDefined()) return 1;
+  return node.Mark().line >= 0 ? node.Mark().line + 1 : 1;
 }
 
 // Parses a whole document; its top level must be a mapping.
@@ -44,7 +47,7 @@ auto with_yaml_errors_located(const std::string& file_label, Parse&& parse) {
   try {
     return parse();
   } catch (const YAML::Exception& e) {
-    throw InputError(file_label, e.mark.is_null() ? 0 : e.mark.line + 1, "YAML: " + e.msg);
+    throw InputError(file_label, e.mark.is_null() ? 1 : e.mark.line + 1, "YAML: " + e.msg);
   }
 }
 
@@ -53,6 +56,14 @@ struct FieldReader {
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& message) const {
     throw InputError(file, line_of(at), message);
+  }
+
+  // An error about `key` of `section` (field: its dotted name): at the key's line when the
+  // file gives it, else at the section's line, saying that the value was the default.
+  [[noreturn]] void fail_key(const YAML::Node& section, const char* key, const std::string& field,
+                             const std::string& default_text, const std::string& message) const {
+    if (section[key]) fail(section[key], field + ": " + message);
+    fail(section, field + " (default " + default_text + "): " + message);
   }
 
   YAML::Node require(const YAML::Node& parent, const std::string& key,
