@@ -19,6 +19,7 @@ set(TSS_TEST_SOURCES
   test_cli.cpp
   test_cli_input_errors.cpp
   test_model_types.cpp
+  test_properties.cpp
   test_solve.cpp)
 
 add_executable(tss_tests ${TSS_TEST_SOURCES})

@@ -51,6 +51,14 @@ std::vector<BadInput> cases() {
        "m.yaml",
        2,
        "trajectory.speed (default 30): desired speed is smaller than the east/down rates"},
+      // Found by tests/test_properties.cpp: a built-in kind integrated its path over the
+      // duration before the duration was checked (std::bad_alloc for 1e12 s).
+      {"HugeDurationOfABuiltInKind",
+       "trajectory:\n  kind: slalom\n  duration: 1e12\n",
+       {},
+       "m.yaml",
+       3,
+       "trajectory.duration: 1e+12 s is longer than the 3600 s"},
       {"GivenSpeedTooLowForTheHop",
        "trajectory:\n  kind: hurdle_hop\n  hop_duration: 5\n  speed: 30\n",
        {},

@@ -189,6 +189,7 @@ DesiredTrajectoryPtr builtin_trajectory(const Context& c, const YAML::Node& tr,
     m.hop_duration_s = pos("hop_duration", m.hop_duration_s);
     m.altitude_m = num("altitude", m.altitude_m);
     duration = m.duration_s;
+    check_duration(c, tr, duration);  // before the trajectory integrates over it
     return trajectory::make_trajectory(m);
   }
   if (kind == "slalom") {
@@ -203,6 +204,7 @@ DesiredTrajectoryPtr builtin_trajectory(const Context& c, const YAML::Node& tr,
     m.slalom_duration_s = pos("slalom_duration", m.slalom_duration_s);
     m.altitude_m = num("altitude", m.altitude_m);
     duration = m.duration_s;
+    check_duration(c, tr, duration);  // before the trajectory integrates over it
     return trajectory::make_trajectory(m);
   }
   if (kind == "side_step") {
@@ -215,6 +217,7 @@ DesiredTrajectoryPtr builtin_trajectory(const Context& c, const YAML::Node& tr,
     m.step_duration_s = pos("step_duration", m.step_duration_s);
     m.altitude_m = num("altitude", m.altitude_m);
     duration = m.duration_s;
+    check_duration(c, tr, duration);  // before the trajectory integrates over it
     return trajectory::make_trajectory(m);
   }
   // turn

@@ -1,0 +1,272 @@
+// Property-based tests over maneuver files: a generator with a fixed seed writes random but
+// well-formed files (the four built-in trajectory kinds, each parameter present or left to
+// its default, values across and beyond their valid ranges: zero, negative, huge, tiny,
+// non-finite; the three helicopters; every method and scheme; both integrators), reads each
+// through the I/O layer and flies it through the library entry point. Properties:
+//  - nothing throws but io::InputError, and an InputError names this file, a line that
+//    exists in it, and a field of the file or its section;
+//  - a run that is ok has finite states, controls within their limits and end time = the
+//    maneuver's duration; a run that is not ok says why, and its flight ends at or before
+//    the failure it states;
+//  - every case ends within a time bound.
+// A failing case is shrunk (keys dropped one at a time while it still fails) and printed as
+// the smallest maneuver file that fails, ready to paste into a regression test.
+// TSS_PROPERTY_CASES sets the number of cases (default 1000; the asan pass runs fewer).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tss/inverse/compiled_models.hpp"
+#include "tss/io/input_error.hpp"
+#include "tss/io/maneuver_file.hpp"
+
+namespace {
+
+using namespace tss;
+
+// A maneuver file as sections of "key: value" lines, so that it can be shrunk key by key.
+struct Entry {
+  std::string section;  // "model", "trajectory", "constraint", "solver"
+  std::string key;
+  std::string value;
+};
+
+std::string text_of(const std::vector<Entry>& entries) {
+  std::ostringstream out;
+  for (const char* section : {"model", "trajectory", "constraint", "solver"}) {
+    bool opened = false;
+    for (const auto& e : entries) {
+      if (e.section != section) continue;
+      if (!opened) out << section << ":\n";
+      opened = true;
+      out << "  " << e.key << ": " << e.value << "\n";
+    }
+  }
+  return out.str();
+}
+
+class Generator {
+ public:
+  explicit Generator(unsigned seed) : rng_(seed) {}
+
+  std::vector<Entry> maneuver() {
+    std::vector<Entry> e;
+    e.push_back({"model", "builtin", pick({"bo105", "lynx", "puma"})});
+    if (chance(0.2)) e.push_back({"model", "trim_speed", number(0.0, 60.0)});
+    const std::string kind = pick({"hurdle_hop", "slalom", "side_step", "turn"});
+    e.push_back({"trajectory", "kind", kind});
+    auto param = [&](const char* key, double lo, double hi) {
+      if (chance(0.5)) e.push_back({"trajectory", key, number(lo, hi)});
+    };
+    if (kind == "hurdle_hop") {
+      param("speed", 5.0, 60.0);
+      param("height", -20.0, 60.0);
+      param("start", 0.0, 5.0);
+      param("hop_duration", 2.0, 30.0);
+      param("altitude", 0.0, 500.0);
+      param("duration", 5.0, 40.0);
+    } else if (kind == "slalom") {
+      param("speed", 5.0, 60.0);
+      param("lateral_scale", -2.0, 2.0);
+      param("start", 0.0, 5.0);
+      param("slalom_duration", 5.0, 40.0);
+      param("altitude", 0.0, 500.0);
+      param("duration", 5.0, 50.0);
+    } else if (kind == "side_step") {
+      param("distance", -30.0, 30.0);
+      param("start", 0.0, 5.0);
+      param("step_duration", 2.0, 20.0);
+      param("altitude", 0.0, 500.0);
+      param("duration", 5.0, 30.0);
+    } else {
+      if (chance(0.5)) e.push_back({"trajectory", "direction", pick({"left", "right", "up"})});
+      param("initial_speed", 5.0, 50.0);
+      param("final_speed", 5.0, 50.0);
+      param("turn_angle_deg", -360.0, 360.0);
+      param("start", 0.0, 5.0);
+      param("turn_duration", 5.0, 40.0);
+      param("settle", 0.0, 10.0);
+      param("altitude", 0.0, 500.0);
+    }
+    if (chance(0.3)) {
+      e.push_back({"constraint", chance(0.5) ? "sideslip_deg" : "heading_deg", number(-10, 10)});
+    }
+    e.push_back({"solver", "method", pick({"tss", "tss", "lo", "integration"})});
+    if (chance(0.3)) e.push_back({"solver", "drift_correction", pick({"true", "false"})});
+    if (chance(0.1)) e.push_back({"solver", "integrator", pick({"rk4", "cvode"})});
+    if (chance(0.15)) e.push_back({"solver", "slow_step", pick({"0.125", "0.25", "0.5", "0.3"})});
+    if (chance(0.1)) e.push_back({"solver", "lo_delay", pick({"0.25", "0.5", "0.3", "0"})});
+    if (chance(0.1)) e.push_back({"solver", "jacobian_update", pick({"carried", "fresh"})});
+    return e;
+  }
+
+ private:
+  bool chance(double p) { return std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < p; }
+  std::string pick(std::initializer_list<const char*> options) {
+    std::uniform_int_distribution<std::size_t> d(0, options.size() - 1);
+    return *(options.begin() + d(rng_));
+  }
+  // Mostly inside [lo, hi]; sometimes zero, negative, huge, tiny or non-finite.
+  std::string number(double lo, double hi) {
+    const double u = std::uniform_real_distribution<double>(0.0, 1.0)(rng_);
+    if (u < 0.70) {
+      std::ostringstream s;
+      s << std::uniform_real_distribution<double>(lo, hi)(rng_);
+      return s.str();
+    }
+    return pick({"0", "-1", "-50", "1e6", "1e12", "1e-9", ".nan", ".inf", "-.inf", "3600"});
+  }
+  std::mt19937 rng_;
+};
+
+struct Verdict {
+  bool holds = true;
+  std::string why;
+  enum class Outcome { kRejected, kFlownOk, kFlownNotOk } outcome = Outcome::kRejected;
+};
+
+bool names_a_field_of(const std::string& message, const std::string& text) {
+  // "section.key..." with the key or the section present in the file, or a message about
+  // the file's own structure.
+  for (const char* section : {"model", "trajectory", "constraint", "solver"}) {
+    const std::string prefix = std::string(section) + ".";
+    if (message.rfind(prefix, 0) == 0 || message.rfind(std::string(section) + ":", 0) == 0) {
+      std::string key = message.substr(prefix.size());
+      key = key.substr(0, key.find_first_of(" :(.["));
+      return text.find(section) != std::string::npos &&
+             (key.empty() || text.find(key) != std::string::npos ||
+              text.find(std::string(section) + ":") != std::string::npos);
+    }
+  }
+  return message.find("missing required field") != std::string::npos ||
+         message.find("unknown key") != std::string::npos;
+}
+
+constexpr double kTimeBoundS = 20.0;  // per case, generous for the sanitizer build
+
+Verdict check(const std::vector<Entry>& entries) {
+  const std::string text = text_of(entries);
+  const int lines = static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+  const auto t0 = std::chrono::steady_clock::now();
+  Verdict v;
+  auto fail = [&](const std::string& why) {
+    v.holds = false;
+    v.why = why;
+    return v;
+  };
+  io::Maneuver m;
+  try {
+    m = io::parse_maneuver(text, "case.yaml", ".");
+  } catch (const io::InputError& e) {
+    if (e.file() != "case.yaml") return fail("error names file '" + e.file() + "'");
+    if (e.line() < 1 || e.line() > lines)
+      return fail("error at line " + std::to_string(e.line()) + " of " + std::to_string(lines));
+    if (!names_a_field_of(e.message(), text)) return fail("error names no field: " + e.message());
+    return v;
+  } catch (const std::exception& e) {
+    return fail(std::string("parsing threw ") + e.what());
+  }
+  inverse::InverseResult r;
+  try {
+    r = inverse::solve(io::make_model(m), *m.trajectory, m.constraint, m.solver);
+  } catch (const std::exception& e) {
+    return fail(std::string("solve threw ") + e.what());
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (seconds > kTimeBoundS) return fail("took " + std::to_string(seconds) + " s");
+  const double T = m.trajectory->duration_s();
+  if (r.ok()) {
+    for (const auto& x : r.flown.state)
+      if (!x.allFinite()) return fail("ok run with a non-finite state");
+    if (!r.metrics.within_limits) return fail("ok run with a control outside its limits");
+    if (std::abs(r.end_time_s - std::floor(T / m.solver.tss.slow_step_s + 1e-9) *
+                                    m.solver.tss.slow_step_s) > 0.5 &&
+        std::abs(r.end_time_s - T) > 0.5)
+      return fail("ok run ends at " + std::to_string(r.end_time_s) + " of " + std::to_string(T));
+    if (!std::isfinite(r.metrics.max_position_error_m)) return fail("ok run, non-finite error");
+    v.outcome = Verdict::Outcome::kFlownOk;
+  } else {
+    v.outcome = Verdict::Outcome::kFlownNotOk;
+    if (r.message.empty()) return fail("not ok without a message");
+    if (!r.flown.time_s.empty() && std::isfinite(r.failure_time_s) &&
+        r.flown.time_s.back() > r.failure_time_s + 1e-9)
+      return fail("flight goes past the failure time");
+  }
+  return v;
+}
+
+// Drops entries one at a time (never the trajectory kind) while `fails` still holds.
+template <typename Fails>
+std::vector<Entry> shrink(std::vector<Entry> entries, Fails&& fails) {
+  for (bool smaller = true; smaller;) {
+    smaller = false;
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      if (entries[i].key == "kind") continue;
+      std::vector<Entry> candidate = entries;
+      candidate.erase(candidate.begin() + static_cast<std::ptrdiff_t>(i));
+      if (fails(candidate)) {
+        entries = candidate;
+        smaller = true;
+        break;
+      }
+    }
+  }
+  return entries;
+}
+
+int case_count() {
+  const char* env = std::getenv("TSS_PROPERTY_CASES");
+  return env ? std::max(1, std::atoi(env)) : 1000;
+}
+
+}  // namespace
+
+TEST(Properties, EveryGeneratedManeuverGetsAClearAnswer) {
+  Generator generate(20261214);
+  const int n = case_count();
+  int count[3] = {0, 0, 0};  // rejected, flown ok, flown not ok
+  for (int i = 0; i < n; ++i) {
+    const std::vector<Entry> entries = generate.maneuver();
+    const Verdict v = check(entries);
+    if (!v.holds) {
+      const auto minimal =
+          shrink(entries, [](const std::vector<Entry>& e) { return !check(e).holds; });
+      ADD_FAILURE() << "case " << i << ": " << v.why << "\nsmallest maneuver that fails ("
+                    << check(minimal).why << "):\n"
+                    << text_of(minimal);
+      continue;
+    }
+    ++count[static_cast<int>(v.outcome)];
+  }
+  // The generator reaches all three outcomes.
+  EXPECT_GT(count[0], n / 20) << "rejected files";
+  EXPECT_GT(count[1], n / 5) << "files flown ok";
+  EXPECT_GT(count[2], n / 50) << "files flown to a stated failure";
+  std::printf("%d cases: %d rejected, %d flown ok, %d flown to a stated failure\n", n, count[0],
+              count[1], count[2]);
+}
+
+// The shrinker finds the smallest failing file for a property that is known to fail: a
+// stand-in property ("no hurdle-hop sets its height") that any file with a height breaks.
+TEST(Properties, ShrinkingKeepsOnlyWhatTheFailureNeeds) {
+  const std::vector<Entry> entries = {{"model", "builtin", "lynx"},
+                                      {"trajectory", "kind", "hurdle_hop"},
+                                      {"trajectory", "height", "1e12"},
+                                      {"trajectory", "speed", "30"},
+                                      {"solver", "method", "lo"}};
+  // The real properties hold for this file (rejected, or flown, with a clear answer).
+  EXPECT_TRUE(check(entries).holds) << check(entries).why;
+  const auto kept = shrink(entries, [](const std::vector<Entry>& e) {
+    return text_of(e).find("height") != std::string::npos;
+  });
+  EXPECT_EQ(text_of(kept), "trajectory:\n  kind: hurdle_hop\n  height: 1e12\n");
+}
