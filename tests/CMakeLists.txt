@@ -32,10 +32,10 @@ tss_set_warnings(tss_tests)
 target_precompile_headers(tss_tests PRIVATE <gtest/gtest.h> <Eigen/Dense> <nlohmann/json.hpp>)
 # With the precompiled header GCC 12 reports false -Warray-bounds positives in test_cli's
 # std::string concatenations; it is cheap to compile on its own.
-set_source_files_properties(test_cli.cpp test_cli_input_errors.cpp PROPERTIES
+set_source_files_properties(test_cli.cpp test_cli_input_errors.cpp test_properties.cpp PROPERTIES
   SKIP_PRECOMPILE_HEADERS ON)
 # End-to-end tests run the command itself.
-set_source_files_properties(test_cli.cpp test_cli_input_errors.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(test_cli.cpp test_cli_input_errors.cpp test_properties.cpp PROPERTIES COMPILE_DEFINITIONS
   "TSS_INVERSE_EXE=\"$<TARGET_FILE:tss_inverse_app>\";TSS_DATA=\"${PROJECT_SOURCE_DIR}/data\"")
 add_dependencies(tss_tests tss_inverse_app)
 gtest_discover_tests(tss_tests DISCOVERY_TIMEOUT 60

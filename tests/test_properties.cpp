@@ -19,11 +19,15 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "cli_fixtures.hpp"
 #include "tss/inverse/compiled_models.hpp"
 #include "tss/io/input_error.hpp"
 #include "tss/io/maneuver_file.hpp"
@@ -223,6 +227,67 @@ std::vector<Entry> shrink(std::vector<Entry> entries, Fails&& fails) {
   return entries;
 }
 
+// The same file through the command: exit 0, 2 or 3 as the library said; exit 2 with
+// `error: case.yaml:LINE:`; exit 0 and 3 with a CSV of finite numbers (the documented `nan`
+// columns of lo and integration aside) up to the end or failure time the report states, and
+// a report whose error figures are the CSV's.
+Verdict check_command(const std::vector<Entry>& entries, const Verdict& library, int index) {
+  namespace fs = std::filesystem;
+  Verdict v;
+  auto fail = [&](const std::string& why) {
+    v.holds = false;
+    v.why = why;
+    return v;
+  };
+  const fs::path dir = fs::temp_directory_path() / ("tss_property_" + std::to_string(index));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "case.yaml") << text_of(entries);
+  const auto r = tss_test::run("'" + (dir / "case.yaml").string() + "' -o out.csv --report r.json",
+                               "property_" + std::to_string(index));
+  const int expected = library.outcome == Verdict::Outcome::kRejected  ? 2
+                       : library.outcome == Verdict::Outcome::kFlownOk ? 0
+                                                                       : 3;
+  if (r.exit_code != expected) {
+    return fail("command exit " + std::to_string(r.exit_code) + ", library says " +
+                std::to_string(expected) + ": " + r.output);
+  }
+  if (expected == 2) {
+    if (r.output.rfind("error: ", 0) != 0 || r.output.find("case.yaml:") == std::string::npos ||
+        r.output.find("case.yaml:0:") != std::string::npos)
+      return fail("exit 2 without error: FILE:LINE: " + r.output);
+    return v;
+  }
+  if (!fs::exists(r.dir / "out.csv") || !fs::exists(r.dir / "r.json")) {
+    // A failed trim writes nothing: it has no flight.
+    if (r.output.find("initial trim failed") != std::string::npos) return v;
+    return fail("no CSV or report: " + r.output);
+  }
+  const auto csv = tss_test::read_csv(r.dir / "out.csv");
+  std::ifstream report_file(r.dir / "r.json");
+  const auto report = nlohmann::json::parse(report_file);
+  const bool lo = report["method"] != "tss";
+  for (const auto& [name, column] : csv.columns) {
+    const bool may_be_nan = lo && (name.find("_cmd_deg") != std::string::npos ||
+                                   name.find("_bar") != std::string::npos);
+    for (double value : column)
+      if (!std::isfinite(value) && !may_be_nan) return fail("non-finite " + name + " in the CSV");
+  }
+  double max_error = 0.0;
+  for (double e : csv["position_error_m"]) max_error = std::max(max_error, e);
+  if (std::abs(max_error - report["max_position_error_m"].get<double>()) > 2e-6)
+    return fail("report's max error is not the CSV's");
+  if (std::abs(csv["t"].back() - report["end_time_s"].get<double>()) > 1e-6)
+    return fail("CSV does not end at the report's end time");
+  if (expected == 3 && report["failure_time_s"].is_number() &&
+      csv["t"].back() > report["failure_time_s"].get<double>() + 1e-6)
+    return fail("CSV goes past the failure time");
+  for (const char* c : {"delta_A_frac", "delta_B_frac", "delta_P_frac"})
+    for (double f : csv[c])
+      if (std::abs(f) > 1.0 + 1e-6) return fail(std::string(c) + " outside -1..1");
+  return v;
+}
+
 int case_count() {
   const char* env = std::getenv("TSS_PROPERTY_CASES");
   return env ? std::max(1, std::atoi(env)) : 1000;
@@ -246,10 +311,18 @@ TEST(Properties, EveryGeneratedManeuverGetsAClearAnswer) {
       continue;
     }
     ++count[static_cast<int>(v.outcome)];
+    // Every 20th case also through the command (a process each: the cost of a run is there).
+    if (i % 20 == 0) {
+      const Verdict c = check_command(entries, v, i);
+      EXPECT_TRUE(c.holds) << "case " << i << " through the command: " << c.why << "\n"
+                           << text_of(entries);
+    }
   }
   // The generator reaches all three outcomes.
   EXPECT_GT(count[0], n / 20) << "rejected files";
-  EXPECT_GT(count[1], n / 5) << "files flown ok";
+  // (Drawn independently, start, part and duration often do not fit: the consistency checks
+  // reject those, so fewer than a fifth of the files are flown.)
+  EXPECT_GT(count[1], n / 10) << "files flown ok";
   EXPECT_GT(count[2], n / 50) << "files flown to a stated failure";
   std::printf("%d cases: %d rejected, %d flown ok, %d flown to a stated failure\n", n, count[0],
               count[1], count[2]);

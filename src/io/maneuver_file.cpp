@@ -169,6 +169,21 @@ DesiredTrajectoryPtr table_trajectory(const Context& c, const YAML::Node& tr, do
       std::make_shared<trajectory::CubicSpline>(t, table.down_m), duration);
 }
 
+// A built-in maneuver's parts must fit in its duration and start at or after t = 0: otherwise
+// the file would fly half a hop, or start trimmed in the middle of one.
+void check_parts_fit(const Context& c, const YAML::Node& tr, double duration, double start,
+                     double part, const char* part_key, double default_duration) {
+  if (start < 0.0) {
+    c.r.fail_key(tr, "start", "trajectory.start", "",
+                 "must not be negative, got " + detail::number_text(start) + " s");
+  }
+  if (start + part > duration + 1e-9) {
+    c.r.fail_key(tr, "duration", "trajectory.duration", detail::number_text(default_duration),
+                 detail::number_text(duration) + " s is shorter than start + " + part_key + " = " +
+                     detail::number_text(start + part) + " s: the maneuver would be cut off");
+  }
+}
+
 DesiredTrajectoryPtr builtin_trajectory(const Context& c, const YAML::Node& tr,
                                         const std::string& kind, double& duration) {
   auto num = [&](const char* key, double fallback) {
@@ -190,6 +205,8 @@ DesiredTrajectoryPtr builtin_trajectory(const Context& c, const YAML::Node& tr,
     m.altitude_m = num("altitude", m.altitude_m);
     duration = m.duration_s;
     check_duration(c, tr, duration);  // before the trajectory integrates over it
+    check_parts_fit(c, tr, duration, m.start_s, m.hop_duration_s, "hop_duration",
+                    trajectory::HurdleHop{}.duration_s);
     return trajectory::make_trajectory(m);
   }
   if (kind == "slalom") {
@@ -205,6 +222,8 @@ DesiredTrajectoryPtr builtin_trajectory(const Context& c, const YAML::Node& tr,
     m.altitude_m = num("altitude", m.altitude_m);
     duration = m.duration_s;
     check_duration(c, tr, duration);  // before the trajectory integrates over it
+    check_parts_fit(c, tr, duration, m.start_s, m.slalom_duration_s, "slalom_duration",
+                    trajectory::Slalom{}.duration_s);
     return trajectory::make_trajectory(m);
   }
   if (kind == "side_step") {
@@ -218,6 +237,8 @@ DesiredTrajectoryPtr builtin_trajectory(const Context& c, const YAML::Node& tr,
     m.altitude_m = num("altitude", m.altitude_m);
     duration = m.duration_s;
     check_duration(c, tr, duration);  // before the trajectory integrates over it
+    check_parts_fit(c, tr, duration, m.start_s, m.step_duration_s, "step_duration",
+                    trajectory::SideStep{}.duration_s);
     return trajectory::make_trajectory(m);
   }
   // turn
@@ -240,6 +261,12 @@ DesiredTrajectoryPtr builtin_trajectory(const Context& c, const YAML::Node& tr,
   m.turn_duration_s = pos("turn_duration", m.turn_duration_s);
   m.settle_s = num("settle", m.settle_s);
   m.altitude_m = num("altitude", m.altitude_m);
+  if (m.start_s < 0.0)
+    c.r.fail_key(tr, "start", "trajectory.start", "",
+                 "must not be negative, got " + detail::number_text(m.start_s) + " s");
+  if (m.settle_s < 0.0)
+    c.r.fail_key(tr, "settle", "trajectory.settle", "",
+                 "must not be negative, got " + detail::number_text(m.settle_s) + " s");
   duration = m.duration_s();  // start + turn_duration + settle
   check_duration(c, tr, duration);
   return trajectory::make_trajectory(m);
@@ -407,6 +434,18 @@ Maneuver parse_maneuver_document(const std::string& yaml_text, const std::string
                       core::deg_to_rad(c.r.number(k["sideslip_deg"], "constraint.sideslip_deg"))};
     }
   }
+  if (m.constraint.kind == inverse::ExtraCondition::kHeading && kind == "turn") {
+    // A turn's heading follows its track: a fixed heading would be a flat turn in sideslip.
+    const double angle = tr["turn_angle_deg"]
+                             ? c.r.number(tr["turn_angle_deg"], "trajectory.turn_angle_deg")
+                             : trajectory::Turn{}.turn_angle_deg;
+    if (angle != 0.0) {
+      c.r.fail(
+          root["constraint"]["heading_deg"],
+          "constraint.heading_deg: a turn of " + detail::number_text(angle) +
+              " deg cannot hold its heading; constrain the sideslip (constraint.sideslip_deg)");
+    }
+  }
   if (root["solver"]) parse_solver_section(c, root["solver"], m);
   // Memory and time grow with the number of RK4 steps; refuse what would not finish.
   constexpr double kMaxIntegrationSteps = 1e6;
@@ -430,6 +469,17 @@ Maneuver parse_maneuver_document(const std::string& yaml_text, const std::string
                      " s must be a multiple of solver.integration_step = " +
                      detail::number_text(m.solver.tss.integration_step_s) +
                      " s and at least delta_t (" + why + ")");
+  }
+  // The linear aerodynamics hold near their reference: more than one table step (20 kt) away
+  // from the initial speed, the helicopter would start where they do not apply.
+  if (m.trim_speed_mps >= 0.0) {
+    const double V0 = m.trajectory->at(0.0).velocity.norm();
+    if (std::abs(m.trim_speed_mps - V0) > core::knots_to_mps(20.0)) {
+      c.r.fail(model_node["trim_speed"],
+               "model.trim_speed: " + detail::number_text(m.trim_speed_mps) +
+                   " m/s is more than 20 kt (one table step) from the trajectory's initial speed " +
+                   detail::number_text(V0) + " m/s: the linear aerodynamics would not hold there");
+    }
   }
   try {  // the aerodynamics must exist at the trim speed (interpolation stays in the tables)
     model::select_condition(m.helicopter, m.aerodynamics_speed_mps(), m.selection);

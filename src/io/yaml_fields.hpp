@@ -47,7 +47,12 @@ auto with_yaml_errors_located(const std::string& file_label, Parse&& parse) {
   try {
     return parse();
   } catch (const YAML::Exception& e) {
-    throw InputError(file_label, e.mark.is_null() ? 1 : e.mark.line + 1, "YAML: " + e.msg);
+    // yaml-cpp's own words ("bad conversion", "invalid node") mean nothing to a user of this
+    // file format: say what kind of problem it is, at its line.
+    (void)e.msg;
+    throw InputError(file_label, e.mark.is_null() ? 1 : e.mark.line + 1,
+                     "unexpected structure here: a mapping, a list or a value stands where the "
+                     "maneuver format expects another (docs/maneuver-format.md)");
   }
 }
 
