@@ -57,6 +57,29 @@ std::string text_of(const std::vector<Entry>& entries) {
   return out.str();
 }
 
+// Each built-in kind's parameters with the range their values are mostly drawn from.
+struct Parameter {
+  const char* key;
+  double lo, hi;
+};
+std::vector<Parameter> parameters_of(const std::string& kind) {
+  if (kind == "hurdle_hop")
+    return {{"speed", 5, 60},        {"height", -20, 60},  {"start", 0, 5},
+            {"hop_duration", 2, 30}, {"altitude", 0, 500}, {"duration", 5, 40}};
+  if (kind == "slalom")
+    return {{"speed", 5, 60},           {"lateral_scale", -2, 2}, {"start", 0, 5},
+            {"slalom_duration", 5, 40}, {"altitude", 0, 500},     {"duration", 5, 50}};
+  if (kind == "side_step")
+    return {{"distance", -30, 30},
+            {"start", 0, 5},
+            {"step_duration", 2, 20},
+            {"altitude", 0, 500},
+            {"duration", 5, 30}};
+  return {{"initial_speed", 5, 50}, {"final_speed", 5, 50},   {"turn_angle_deg", -360, 360},
+          {"start", 0, 5},          {"turn_duration", 5, 40}, {"settle", 0, 10},
+          {"altitude", 0, 500}};
+}
+
 class Generator {
  public:
   explicit Generator(unsigned seed) : rng_(seed) {}
@@ -67,38 +90,10 @@ class Generator {
     if (chance(0.2)) e.push_back({"model", "trim_speed", number(0.0, 60.0)});
     const std::string kind = pick({"hurdle_hop", "slalom", "side_step", "turn"});
     e.push_back({"trajectory", "kind", kind});
-    auto param = [&](const char* key, double lo, double hi) {
+    if (kind == "turn" && chance(0.5))
+      e.push_back({"trajectory", "direction", pick({"left", "right", "up"})});
+    for (const auto& [key, lo, hi] : parameters_of(kind)) {
       if (chance(0.5)) e.push_back({"trajectory", key, number(lo, hi)});
-    };
-    if (kind == "hurdle_hop") {
-      param("speed", 5.0, 60.0);
-      param("height", -20.0, 60.0);
-      param("start", 0.0, 5.0);
-      param("hop_duration", 2.0, 30.0);
-      param("altitude", 0.0, 500.0);
-      param("duration", 5.0, 40.0);
-    } else if (kind == "slalom") {
-      param("speed", 5.0, 60.0);
-      param("lateral_scale", -2.0, 2.0);
-      param("start", 0.0, 5.0);
-      param("slalom_duration", 5.0, 40.0);
-      param("altitude", 0.0, 500.0);
-      param("duration", 5.0, 50.0);
-    } else if (kind == "side_step") {
-      param("distance", -30.0, 30.0);
-      param("start", 0.0, 5.0);
-      param("step_duration", 2.0, 20.0);
-      param("altitude", 0.0, 500.0);
-      param("duration", 5.0, 30.0);
-    } else {
-      if (chance(0.5)) e.push_back({"trajectory", "direction", pick({"left", "right", "up"})});
-      param("initial_speed", 5.0, 50.0);
-      param("final_speed", 5.0, 50.0);
-      param("turn_angle_deg", -360.0, 360.0);
-      param("start", 0.0, 5.0);
-      param("turn_duration", 5.0, 40.0);
-      param("settle", 0.0, 10.0);
-      param("altitude", 0.0, 500.0);
     }
     if (chance(0.3)) {
       e.push_back({"constraint", chance(0.5) ? "sideslip_deg" : "heading_deg", number(-10, 10)});

@@ -11,6 +11,7 @@
 // method; a step whose solution leaves the control limits is reported as saturation, not
 // clamped.
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "tss/inverse/lo_slsqp_step.hpp"
@@ -83,8 +84,9 @@ class LoSolver {
     // tolerance-level chatter in the controls (8.3 sign changes/s on the slalom instead of
     // 0.95), so each of its steps starts afresh from the last controls.
     const bool carry_over = options_.delay_s > options_.step_s * (1.0 + 1e-9);
-    LoSlsqpStep<Model> slsqp(f, options_, constraint_);
     const bool newton = options_.step_solver == LoOptions::StepSolver::kNewton;
+    std::optional<LoSlsqpStep<Model>> slsqp;  // its optimizer only when it is used
+    if (!newton) slsqp.emplace(f, options_, constraint_);
     for (int k = 0; k < steps; ++k) {
       const double t = k * options_.step_s;
       const auto des = desired_.at(t + options_.delay_s);
@@ -110,7 +112,7 @@ class LoSolver {
         if (step.status == core::SolverStatus::kConverged && step.violated >= 0)
           step.status = core::SolverStatus::kSaturated;
       } else {
-        const auto outcome = slsqp.solve(x, des.position, u);  // warm start: the last controls
+        const auto outcome = slsqp->solve(x, des.position, u);  // warm start: the last controls
         result.stats.slow_evaluations += outcome.evaluations;
         step = {outcome.status,      outcome.u,           outcome.residual,
                 outcome.evaluations, "SLSQP evaluations", outcome.bound_control};

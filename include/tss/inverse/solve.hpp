@@ -58,17 +58,12 @@ inline bool valid_inputs(const trajectory::DesiredTrajectory& desired, const Con
 }
 }  // namespace detail
 
-// From a given initial state and controls (a simulator's own trim, say): x0 holds the
-// model's internal states after the 12 rigid-body ones.
+namespace detail {
+// solve() once its options, trajectory and constraint have been checked.
 template <model::RotorcraftModel Model>
-InverseResult solve(const Model& model, const trajectory::DesiredTrajectory& desired,
-                    const Constraint& constraint, const SolveOptions& options,
-                    const model::StateOf<Model>& x0, const core::Control& u0) {
-  std::string why;
-  if (!detail::valid_inputs(desired, constraint, options, why)) {
-    return detail::failed_run(options, core::SolverStatus::kInvalidInput,
-                              "invalid options: " + why);
-  }
+InverseResult solve_checked(const Model& model, const trajectory::DesiredTrajectory& desired,
+                            const Constraint& constraint, const SolveOptions& options,
+                            const model::StateOf<Model>& x0, const core::Control& u0) {
   if (!x0.allFinite() || !u0.allFinite()) {
     return detail::failed_run(options, core::SolverStatus::kInvalidInput,
                               "invalid initial state: not finite");
@@ -90,6 +85,21 @@ InverseResult solve(const Model& model, const trajectory::DesiredTrajectory& des
     return detail::failed_run(options, core::SolverStatus::kAborted,
                               std::string("inverse simulation aborted: ") + e.what());
   }
+}
+}  // namespace detail
+
+// From a given initial state and controls (a simulator's own trim, say): x0 holds the
+// model's internal states after the 12 rigid-body ones.
+template <model::RotorcraftModel Model>
+InverseResult solve(const Model& model, const trajectory::DesiredTrajectory& desired,
+                    const Constraint& constraint, const SolveOptions& options,
+                    const model::StateOf<Model>& x0, const core::Control& u0) {
+  std::string why;
+  if (!detail::valid_inputs(desired, constraint, options, why)) {
+    return detail::failed_run(options, core::SolverStatus::kInvalidInput,
+                              "invalid options: " + why);
+  }
+  return detail::solve_checked(model, desired, constraint, options, x0, u0);
 }
 
 // Trimmed at the trajectory's start (straight and level at its initial speed, heading along
@@ -115,7 +125,8 @@ InverseResult solve(const Model& model, const trajectory::DesiredTrajectory& des
     r.initial_trim = model::rigid_body_part(trim);
     return r;
   }
-  InverseResult result = solve(model, desired, constraint, options, trim.state, trim.control);
+  InverseResult result =
+      detail::solve_checked(model, desired, constraint, options, trim.state, trim.control);
   result.initial_trim = model::rigid_body_part(trim);
   return result;
 }
