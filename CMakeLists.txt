@@ -17,6 +17,9 @@ option(TSS_BUILD_FUZZERS "Build the libFuzzer harnesses (clang only; see fuzz/)"
 set(TSS_INPUT_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/input_error.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/model_file.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/helisim_file.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/any_model.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/flight_test_file.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/builtin_models.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/maneuver_file.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/text_file.cpp
@@ -42,6 +45,8 @@ include(cmake/Dependencies.cmake)
 add_library(tss_inverse_core
   src/numerics/slsqp.cpp
   src/inverse/instantiations.cpp
+  src/inverse/instantiations_helisim.cpp
+  src/inverse/instantiations_helisim_dynamic.cpp
   src/sim/cvode_integrator.cpp)
 add_library(tss_inverse::core ALIAS tss_inverse_core)
 target_include_directories(tss_inverse_core PUBLIC

@@ -18,3 +18,21 @@ inline const model::Helicopter& helicopter(const std::string& name) {
 inline const char* const kHelicopters[] = {"bo105", "lynx", "puma"};
 
 }  // namespace tss::test
+
+#include "tss/io/any_model.hpp"
+
+namespace tss::test {
+
+// The shipped nonlinear configurations (bo105_nonlinear, ...), loaded once per process.
+inline const model::helisim::Configuration& configuration(const std::string& name) {
+  static std::map<std::string, model::helisim::Configuration> cache;
+  auto it = cache.find(name);
+  if (it == cache.end())
+    it = cache.emplace(name, io::load_builtin_helisim(name).configuration).first;
+  return it->second;
+}
+
+inline const char* const kNonlinearHelicopters[] = {"bo105_nonlinear", "lynx_nonlinear",
+                                                    "puma_nonlinear"};
+
+}  // namespace tss::test

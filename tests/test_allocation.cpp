@@ -15,6 +15,8 @@
 #include "tss/inverse/lo_solver.hpp"
 #include "tss/inverse/tss_solver.hpp"
 #include "tss/model/helicopter.hpp"
+#include "tss/model/helisim/helisim_model.hpp"
+#include "tss/model/trim.hpp"
 #include "tss/sim/counted_dynamics.hpp"
 #include "tss/sim/rk4.hpp"
 #include "tss/trajectory/maneuvers.hpp"
@@ -153,6 +155,29 @@ TEST(Allocation, WholeSolvesOfAModelWithInternalStatesAllocateOnlyInSetUp) {
   EXPECT_EQ(twice.tss_paper, once.tss_paper);
   EXPECT_EQ(twice.lo, once.lo);
   EXPECT_LT(once.tss_drift, 40);
+}
+
+// The nonlinear model: its derivative (rotor quadrature, inflow iteration, the 5x5 flap
+// solve) and whole solves on it, both inflow kinds.
+TEST(Allocation, NonlinearModelDerivativeAndSolvesAllocateNothingInTheirLoops) {
+  const model::helisim::HelisimModel<> m(test::configuration("bo105_nonlinear"));
+  const auto t = model::trim(m, model::TrimRequest{.speed_mps = 30.87});
+  core::State x = t.state, xdot = core::State::Zero();
+  const long before = g_allocations.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  for (int k = 0; k < 100; ++k) xdot += m.derivative(x, t.control);
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_TRUE(xdot.allFinite());
+  const SolveAllocations once = allocations_of(m, trajectory::HurdleHop{});
+  const SolveAllocations twice = allocations_of(m, trajectory::HurdleHop{}.stretched(2.0));
+  EXPECT_EQ(twice.tss_drift, once.tss_drift);
+  EXPECT_EQ(twice.lo, once.lo);
+  EXPECT_LT(once.tss_drift, 40);
+  const model::helisim::HelisimModel<model::helisim::InflowKind::kDynamic> dynamic(
+      test::configuration("bo105_nonlinear"));
+  EXPECT_EQ(allocations_of(dynamic, trajectory::HurdleHop{}.stretched(2.0)).tss_drift,
+            allocations_of(dynamic, trajectory::HurdleHop{}).tss_drift);
 }
 
 TEST(Allocation, TheCounterSeesAnAllocation) {

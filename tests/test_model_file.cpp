@@ -49,6 +49,10 @@ int line_of(const std::string& message) {
 
 TEST(ModelFile, ShippedModelsLoad) {
   for (const auto& name : io::builtin_model_names()) {
+    if (io::is_nonlinear_builtin(name)) {  // configurations: tests/test_helisim_model.cpp
+      EXPECT_THROW(io::load_builtin_model(name), io::InputError) << name;
+      continue;
+    }
     const auto heli = io::load_builtin_model(name);
     EXPECT_EQ(heli.conditions.size(), 8u) << name;
     EXPECT_GT(heli.mass.mass_kg, 1000.0) << name;

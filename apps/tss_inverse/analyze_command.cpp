@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "model_argument.hpp"
 #include "tss/analysis/linear_analysis.hpp"
 #include "tss/core/units.hpp"
 #include "tss/io/maneuver_file.hpp"
@@ -48,7 +49,7 @@ int analyze_command(int argc, char** argv) {
   std::string target;
   double speed_mps = -1.0;
   bool heading = false, json = false;
-  app.add_option("model_or_maneuver", target, "bo105 | lynx | puma | model file | maneuver file")
+  app.add_option("model_or_maneuver", target, "built-in model name, model file or maneuver file")
       ->required();
   app.add_option("--speed", speed_mps,
                  "airspeed, m/s (default: the maneuver's initial speed, or 60 kt)")
@@ -62,29 +63,34 @@ int analyze_command(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 1;
   }
   try {
-    model::Helicopter heli;
+    io::ModelSource source;
     double default_speed = core::knots_to_mps(60.0);
-    auto names = io::builtin_model_names();
-    if (std::find(names.begin(), names.end(), target) != names.end()) {
-      heli = io::load_builtin_model(target);
-    } else if (io::is_model_file(target)) {
-      heli = io::load_model_file(target);
+    if (is_builtin_name(target) || io::is_model_file(target) || io::is_helisim_file(target)) {
+      source = load_model_argument(target);
     } else {
       const io::Maneuver m = io::load_maneuver_file(target);
-      heli = m.helicopter;
+      if (m.nonlinear)
+        source.nonlinear = m.nonlinear;
+      else
+        source.linear = m.helicopter;
       default_speed = m.trajectory->at(0.0).velocity.norm();
       heading = heading || m.constraint.kind == inverse::ExtraCondition::kHeading;
     }
     const double V = speed_mps >= 0.0 ? speed_mps : default_speed;
     if (!heading && V < 1.0) heading = true;  // sideslip is undefined at hover
-    const auto model = model::make_model(heli, V);
     const auto extra =
         heading ? inverse::ExtraCondition::kHeading : inverse::ExtraCondition::kSideslip;
-    const auto a = analysis::analyze_trim(model, model::TrimRequest{.speed_mps = V}, extra);
+    const io::AnyModel any = io::make_any_model(source, V);
+    const auto a = std::visit(
+        [&](const auto& model) {
+          return analysis::analyze_trim(model, model::TrimRequest{.speed_mps = V}, extra);
+        },
+        any);
+    const std::string& name = source.name();
     const char* outputs = heading ? "R_N, R_E, R_D, psi" : "R_N, R_E, R_D, beta";
     if (json) {
       nlohmann::json j;
-      j["model"] = heli.name;
+      j["model"] = name;
       j["speed_mps"] = V;
       j["trim"] = {{"status", std::string(core::to_string(a.trim.status))},
                    {"residual", a.trim.residual_norm},
@@ -99,10 +105,10 @@ int analyze_command(int argc, char** argv) {
       std::printf("%s\n", j.dump(2).c_str());
     } else {
       std::printf("%s at %.2f m/s: trim %s (residual %.1e), phi %.3f deg, theta %.3f deg\n",
-                  heli.name.c_str(), V, std::string(core::to_string(a.trim.status)).c_str(),
+                  name.c_str(), V, std::string(core::to_string(a.trim.status)).c_str(),
                   a.trim.residual_norm, core::rad_to_deg(a.trim.state(core::kPhi)),
                   core::rad_to_deg(a.trim.state(core::kTheta)));
-      print_modes("poles (12-state linearisation)", a.poles);
+      print_modes("poles (linearisation)", a.poles);
       std::printf("outputs (%s)\n", outputs);
       print_modes("finite transmission zeros", a.zeros);
     }

@@ -96,11 +96,14 @@ int run_command(int argc, char** argv) {
   if (csv_path.empty()) csv_path = m.csv_path.empty() ? m.stem + ".csv" : m.csv_path;
 
   const std::clock_t c0 = std::clock();
-  const model::LinearAeroModel model = io::make_model(m);
+  const io::AnyModel model = io::make_any_model(m);
   ProgressBar progress(!quiet && isatty(STDERR_FILENO));
   m.solver.progress = progress.callback();
-  const inverse::InverseResult result =
-      inverse::solve(model, *m.trajectory, m.constraint, m.solver);
+  const inverse::InverseResult result = std::visit(
+      [&](const auto& flown) {
+        return inverse::solve(flown, *m.trajectory, m.constraint, m.solver);
+      },
+      model);
   progress.finish();
   const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   if (result.status == core::SolverStatus::kInvalidInput ||
@@ -110,7 +113,7 @@ int run_command(int argc, char** argv) {
     return result.status == core::SolverStatus::kInvalidInput ? kInvalidInput : kInverseFailed;
   }
 
-  const io::RunDescription run{&m, model.name(), &model.limits(), &result, cpu};
+  const io::RunDescription run{&m, io::model_name(model), &io::model_limits(model), &result, cpu};
   try {
     io::write_csv(csv_path, run);
     if (!report_path.empty()) io::write_report(report_path, run);

@@ -4,13 +4,5 @@
 #include "tss/inverse/compiled_models.hpp"
 
 namespace tss::inverse {
-template class SlowProblem<model::LinearAeroModel>;
-template class FastProblem<model::LinearAeroModel>;
-template class TssSolver<model::LinearAeroModel>;
-template class LoSolver<model::LinearAeroModel>;
-template InverseResult solve(const model::LinearAeroModel&, const trajectory::DesiredTrajectory&,
-                             const Constraint&, const SolveOptions&);
-template InverseResult solve(const model::LinearAeroModel&, const trajectory::DesiredTrajectory&,
-                             const Constraint&, const SolveOptions&,
-                             const model::StateOf<model::LinearAeroModel>&, const core::Control&);
+TSS_SOLVERS_FOR_MODEL(, model::LinearAeroModel)
 }  // namespace tss::inverse

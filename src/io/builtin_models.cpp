@@ -34,7 +34,21 @@ std::string next_to_executable() {
 }
 }  // namespace
 
-std::vector<std::string> builtin_model_names() { return {"bo105", "lynx", "puma"}; }
+std::vector<std::string> builtin_model_names() {
+  return {"bo105", "lynx", "puma", "bo105_nonlinear", "lynx_nonlinear", "puma_nonlinear"};
+}
+
+bool is_nonlinear_builtin(const std::string& name) {
+  const std::string suffix = "_nonlinear";
+  return name.size() > suffix.size() &&
+         name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string builtin_model_list() {
+  std::string list;
+  for (const auto& n : builtin_model_names()) list += (list.empty() ? "" : ", ") + n;
+  return list;
+}
 
 void set_data_directory(const std::string& directory) {
   const std::lock_guard<std::mutex> lock(data_mutex());
@@ -53,8 +67,9 @@ std::string data_directory() {
 
 model::Helicopter load_builtin_model(const std::string& name) {
   const auto names = builtin_model_names();
-  if (std::find(names.begin(), names.end(), name) == names.end()) {
-    throw InputError(name, 0, "unknown built-in model '" + name + "' (known: bo105, lynx, puma)");
+  if (std::find(names.begin(), names.end(), name) == names.end() || is_nonlinear_builtin(name)) {
+    throw InputError(name, 0,
+                     "unknown built-in linear model '" + name + "' (known: bo105, lynx, puma)");
   }
   // Parsed once per file and process: every maneuver names one, and parsing the tables is most
   // of the cost of reading a maneuver (the fuzzer reads thousands).
@@ -65,6 +80,16 @@ model::Helicopter load_builtin_model(const std::string& name) {
   const auto found = parsed.find(path);
   if (found != parsed.end()) return found->second;
   return parsed.emplace(path, load_model_file(path)).first->second;
+}
+
+HelisimFile load_builtin_helisim(const std::string& name) {
+  const auto names = builtin_model_names();
+  if (std::find(names.begin(), names.end(), name) == names.end() || !is_nonlinear_builtin(name)) {
+    throw InputError(name, 0,
+                     "unknown built-in nonlinear model '" + name +
+                         "' (known: bo105_nonlinear, lynx_nonlinear, puma_nonlinear)");
+  }
+  return load_helisim_file(data_directory() + "/models/" + name + ".yaml");
 }
 
 }  // namespace tss::io

@@ -26,6 +26,15 @@ model::LinearAeroModel make_model(const Maneuver& m) {
   return model::make_model(m.helicopter, m.aerodynamics_speed_mps(), m.selection);
 }
 
+AnyModel make_any_model(const Maneuver& m) {
+  if (m.nonlinear) {
+    ModelSource source;
+    source.nonlinear = m.nonlinear;
+    return io::make_any_model(source, m.aerodynamics_speed_mps());
+  }
+  return make_model(m);
+}
+
 namespace {
 
 using trajectory::DesiredTrajectoryPtr;
@@ -277,15 +286,24 @@ void parse_model_section(const Context& c, const YAML::Node& node, Maneuver& m) 
   if (node["builtin"] && node["file"]) c.r.fail(node, "model: give builtin or file, not both");
   try {
     if (node["file"]) {
-      m.helicopter = load_model_file(existing_file(c, node["file"], "model.file"));
+      const std::string path = existing_file(c, node["file"], "model.file");
+      if (is_helisim_file(path)) {
+        m.nonlinear = load_helisim_file(path);
+      } else {
+        m.helicopter = load_model_file(path);
+      }
     } else {
       const std::string name = node["builtin"] ? node["builtin"].Scalar() : "bo105";
       const auto names = builtin_model_names();
       if (std::find(names.begin(), names.end(), name) == names.end()) {
-        c.r.fail(node["builtin"],
-                 "model.builtin: unknown model '" + name + "' (known: bo105, lynx, puma)");
+        c.r.fail(node["builtin"], "model.builtin: unknown model '" + name +
+                                      "' (known: " + builtin_model_list() + ")");
       }
-      m.helicopter = load_builtin_model(name);
+      if (is_nonlinear_builtin(name)) {
+        m.nonlinear = load_builtin_helisim(name);
+      } else {
+        m.helicopter = load_builtin_model(name);
+      }
     }
   } catch (const InputError& e) {
     if (e.file() == c.r.file) throw;
@@ -472,7 +490,7 @@ Maneuver parse_maneuver_document(const std::string& yaml_text, const std::string
   }
   // The linear aerodynamics hold near their reference: more than one table step (20 kt) away
   // from the initial speed, the helicopter would start where they do not apply.
-  if (m.trim_speed_mps >= 0.0) {
+  if (m.trim_speed_mps >= 0.0 && !m.nonlinear) {
     const double V0 = m.trajectory->at(0.0).velocity.norm();
     if (std::abs(m.trim_speed_mps - V0) > core::knots_to_mps(20.0)) {
       c.r.fail(model_node["trim_speed"],
@@ -482,7 +500,8 @@ Maneuver parse_maneuver_document(const std::string& yaml_text, const std::string
     }
   }
   try {  // the aerodynamics must exist at the trim speed (interpolation stays in the tables)
-    model::select_condition(m.helicopter, m.aerodynamics_speed_mps(), m.selection);
+    if (!m.nonlinear)
+      model::select_condition(m.helicopter, m.aerodynamics_speed_mps(), m.selection);
   } catch (const std::invalid_argument& e) {
     const YAML::Node at = model_node["trim_speed"] ? model_node["trim_speed"]
                           : root["model"]          ? root["model"]

@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "control_limits_field.hpp"
 #include "text_file.hpp"
 #include "tss/core/units.hpp"
 #include "yaml_fields.hpp"
@@ -27,25 +28,6 @@ core::Control native_controls_deg(const detail::FieldReader& r, const YAML::Node
         core::deg_to_rad(r.number(r.require(node, key, field + "." + key), field + "." + key));
   }
   return u;
-}
-
-model::ControlLimits control_limits(const detail::FieldReader& r, const YAML::Node& node) {
-  const std::string field = "control_limits_deg";
-  if (!node.IsMap()) r.fail(node, field + ": expected a mapping");
-  r.reject_unknown_keys(node, {"theta_0", "theta_1s", "theta_1c", "theta_0tr"}, field);
-  model::ControlLimits limits;
-  for (int role = 0; role < core::kControlSize; ++role) {
-    const std::string key = field + "." + kNativeNameOfRole[role];
-    const YAML::Node range = r.require(node, kNativeNameOfRole[role], key);
-    if (!range.IsSequence() || range.size() != 2) r.fail(range, key + ": expected [min, max]");
-    limits.min(role) = core::deg_to_rad(r.number(range[0], key + "[min]"));
-    limits.max(role) = core::deg_to_rad(r.number(range[1], key + "[max]"));
-    if (!(limits.min(role) < limits.max(role))) {
-      r.fail(range, key + ": min (" + range[0].Scalar() + ") must be below max (" +
-                        range[1].Scalar() + ")");
-    }
-  }
-  return limits;
 }
 
 }  // namespace
@@ -78,7 +60,8 @@ model::Helicopter parse_model_document(const std::string& yaml_text,
   heli.mass.Ixz_kgm2 = r.number(r.require(inertia, "Ixz", "inertia_kgm2.Ixz"), "inertia_kgm2.Ixz");
   if (!heli.mass.is_valid()) r.fail(inertia, "inertia_kgm2: Ixx * Izz must exceed Ixz^2");
 
-  heli.limits = control_limits(r, r.require(root, "control_limits_deg", "control_limits_deg"));
+  heli.limits =
+      detail::control_limits(r, r.require(root, "control_limits_deg", "control_limits_deg"));
 
   const YAML::Node conditions = r.require(root, "flight_conditions", "flight_conditions");
   if (!conditions.IsSequence() || conditions.size() == 0) {

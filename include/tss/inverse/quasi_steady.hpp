@@ -29,8 +29,11 @@ class QuasiSteadyBalance {
   // Newton stops when the angular acceleration (and internal-state rates) are below this:
   // far below anything that moves the helicopter over one slow interval.
   static constexpr double kTolerance = 1e-13;
-  // Chord steps: the linear-aero model needs one; a nonlinear model converges linearly.
-  static constexpr int kMaxSteps = 3;
+  // Chord steps: the linear-aero model needs one (eq. 20 is exact for it); a nonlinear model
+  // converges linearly, by about two orders of magnitude per step at the Bo-105's slow
+  // intervals, so that 12 reach kTolerance far from the chord's trim (tests/
+  // test_helisim_inverse.cpp, NonlinearSlowProblem).
+  static constexpr int kMaxSteps = 12;
 
   // jacobian_update: kFresh differences the Jacobian at every Newton iterate (the textbook
   // method); otherwise the chord Jacobian of prepare() serves the whole interval.
@@ -47,7 +50,8 @@ class QuasiSteadyBalance {
     guess_.template tail<kInternal>() = trim_state.template tail<kInternal>();
   }
 
-  // The chord Jacobian at the interval's start, from the trim fast controls.
+  // The chord Jacobian at the interval's start, from the last solution (the trim's fast
+  // controls before the first).
   void prepare(const core::Vector3<double>& position_I, const core::Vector3<double>& velocity_I,
                const SlowControl& z) {
     const State x = state_at(position_I, velocity_I, z);
@@ -72,6 +76,8 @@ class QuasiSteadyBalance {
     const auto outcome = numerics::solve_newton<kUnknowns>(
         [&](const Unknowns& w, bool) { return residual(x, z, w, &xdot); }, guess_, settings,
         jacobian_);
+    // The next solve (a nearby z) starts here: a nonlinear model then needs a step or two.
+    if (outcome.status == core::SolverStatus::kConverged) guess_ = outcome.x;
     Outcome q{outcome.x.template head<3>(), core::velocity_I(xdot)};
     if (neglect_) {
       // The paper's Fig. 10 comparison: fast controls at trim in the force equations.
@@ -118,7 +124,7 @@ class QuasiSteadyBalance {
   core::Control trim_control_;
   bool neglect_;
   numerics::JacobianUpdate update_;
-  Unknowns guess_;  // trim fast controls and internal states: where every solve starts
+  Unknowns guess_;  // where the next solve starts: the last converged solution, at first the trim
   numerics::NewtonJacobian<kUnknowns> jacobian_;
 };
 

@@ -2,9 +2,11 @@
 // Reading maneuver files (docs/maneuver-format.md): fills plain structs; all numerical work
 // happens elsewhere. Throws io::InputError naming the file, line and field of the first
 // problem.
+#include <optional>
 #include <string>
 
 #include "tss/inverse/solve_options.hpp"
+#include "tss/io/any_model.hpp"
 #include "tss/model/helicopter.hpp"
 #include "tss/model/linear_aero_model.hpp"
 #include "tss/trajectory/desired_trajectory.hpp"
@@ -15,10 +17,12 @@ using inverse::Method;
 
 struct Maneuver {
   std::string file;
-  std::string name;  // `name`, else the file's stem
-  std::string stem;  // file name without directory and extension
-  model::Helicopter helicopter;
-  double trim_speed_mps = -1.0;  // < 0: the trajectory's initial speed
+  std::string name;                      // `name`, else the file's stem
+  std::string stem;                      // file name without directory and extension
+  model::Helicopter helicopter;          // the linear model's tables (when not nonlinear)
+  std::optional<HelisimFile> nonlinear;  // a nonlinear model (model.builtin *_nonlinear, or
+                                         // model.file with `model: helisim`)
+  double trim_speed_mps = -1.0;          // < 0: the trajectory's initial speed
   model::ConditionSelection selection = model::ConditionSelection::kNearest;
   trajectory::DesiredTrajectoryPtr trajectory;
   inverse::Constraint constraint;
@@ -31,8 +35,10 @@ struct Maneuver {
 };
 
 // The linear-aero model the maneuver names, about its trim speed (checked when the file was
-// read, so this does not fail for a maneuver from load_maneuver_file).
+// read, so this does not fail for a maneuver from load_maneuver_file). Linear models only.
 model::LinearAeroModel make_model(const Maneuver& m);
+// The model the maneuver names, linear or nonlinear.
+AnyModel make_any_model(const Maneuver& m);
 
 Maneuver load_maneuver_file(const std::string& path);
 Maneuver parse_maneuver(const std::string& yaml_text, const std::string& file_label,

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "tss/io/helisim_file.hpp"
 #include "tss/model/helicopter.hpp"
 
 namespace tss::io {
@@ -14,9 +15,13 @@ model::Helicopter parse_model(const std::string& yaml_text, const std::string& f
 // True when the file is a model file (it has flight_conditions), not a maneuver.
 bool is_model_file(const std::string& path);
 
-// Shipped models by name ("bo105", "lynx", "puma").
+// Shipped models by name: the linear tables "bo105", "lynx", "puma" and the nonlinear
+// configurations "bo105_nonlinear", "lynx_nonlinear", "puma_nonlinear".
 std::vector<std::string> builtin_model_names();
-model::Helicopter load_builtin_model(const std::string& name);
+bool is_nonlinear_builtin(const std::string& name);
+std::string builtin_model_list();                               // "bo105, lynx, ..." for messages
+model::Helicopter load_builtin_model(const std::string& name);  // linear only
+HelisimFile load_builtin_helisim(const std::string& name);      // nonlinear only
 // Directory holding models/ and maneuvers/: the one set by set_data_directory, else
 // $TSS_DATA_DIR, else share/tss_inverse beside the running executable's directory (an
 // installed prefix/bin, or the build tree), else the install prefix's share/tss_inverse.

@@ -1,0 +1,34 @@
+#pragma once
+// The control_limits_deg section shared by the linear and the nonlinear model files.
+#include <yaml-cpp/yaml.h>
+
+#include "tss/core/units.hpp"
+#include "tss/model/control_limits.hpp"
+#include "yaml_fields.hpp"
+
+namespace tss::io::detail {
+
+// Native control names in model files, in role order (delta_A, delta_B, delta_C, delta_P).
+inline constexpr const char* kNativeControlNameOfRole[core::kControlSize] = {
+    "theta_1c", "theta_1s", "theta_0", "theta_0tr"};
+
+inline model::ControlLimits control_limits(const detail::FieldReader& r, const YAML::Node& node) {
+  const std::string field = "control_limits_deg";
+  if (!node.IsMap()) r.fail(node, field + ": expected a mapping");
+  r.reject_unknown_keys(node, {"theta_0", "theta_1s", "theta_1c", "theta_0tr"}, field);
+  model::ControlLimits limits;
+  for (int role = 0; role < core::kControlSize; ++role) {
+    const std::string key = field + "." + kNativeControlNameOfRole[role];
+    const YAML::Node range = r.require(node, kNativeControlNameOfRole[role], key);
+    if (!range.IsSequence() || range.size() != 2) r.fail(range, key + ": expected [min, max]");
+    limits.min(role) = core::deg_to_rad(r.number(range[0], key + "[min]"));
+    limits.max(role) = core::deg_to_rad(r.number(range[1], key + "[max]"));
+    if (!(limits.min(role) < limits.max(role))) {
+      r.fail(range, key + ": min (" + range[0].Scalar() + ") must be below max (" +
+                        range[1].Scalar() + ")");
+    }
+  }
+  return limits;
+}
+
+}  // namespace tss::io::detail
