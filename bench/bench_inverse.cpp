@@ -111,7 +111,42 @@ inverse::SolveOptions paper_lo() {
   return o;
 }
 
+// The hurdle-hop on the nonlinear Bo-105, through the entry point from its trim (issue 13's
+// target: at most 6 forward-simulation equivalents of derivative evaluations).
+struct NonlinearCase {
+  inverse::QuasiStaticHelisim model{io::load_builtin_helisim("bo105_nonlinear").configuration};
+  trajectory::DesiredTrajectoryPtr desired = trajectory::make_trajectory(trajectory::HurdleHop{});
+  inverse::Constraint constraint{inverse::ExtraCondition::kSideslip, 0.0};
+  model::TrimResult trim = inverse::initial_trim(model, *desired);
+};
+void run_nonlinear(benchmark::State& state, const inverse::SolveOptions& options) {
+  static const NonlinearCase c;
+  inverse::InverseResult r;
+  for (auto _ : state) {
+    r = inverse::solve(c.model, *c.desired, c.constraint, options, c.trim.state, c.trim.control);
+    benchmark::DoNotOptimize(r.flown.state.back());
+  }
+  report(state, r, c.desired->duration_s());
+}
+
 }  // namespace
+
+static void BM_Nonlinear_TssDrift_HurdleHop(benchmark::State& s) { run_nonlinear(s, {}); }
+static void BM_Nonlinear_TssPaper_HurdleHop(benchmark::State& s) {
+  inverse::SolveOptions o;
+  o.tss.drift_correction = false;
+  run_nonlinear(s, o);
+}
+static void BM_Nonlinear_Lo_HurdleHop(benchmark::State& s) {
+  inverse::SolveOptions o;
+  o.method = inverse::Method::kLo;
+  run_nonlinear(s, o);
+}
+static void BM_Nonlinear_PaperLo_HurdleHop(benchmark::State& s) { run_nonlinear(s, paper_lo()); }
+BENCHMARK(BM_Nonlinear_TssDrift_HurdleHop)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Nonlinear_TssPaper_HurdleHop)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Nonlinear_Lo_HurdleHop)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Nonlinear_PaperLo_HurdleHop)->Unit(benchmark::kMillisecond);
 
 static void BM_PaperLo_HurdleHop(benchmark::State& s) { run_solve(s, hurdle_hop(), paper_lo()); }
 static void BM_PaperLo_SideStep(benchmark::State& s) { run_solve(s, side_step(), paper_lo()); }

@@ -7,6 +7,7 @@
 
 #include "tss/inverse/verification.hpp"
 #include "tss/io/model_file.hpp"
+#include "tss/model/helisim/helisim_model.hpp"
 #include "tss/model/trim.hpp"
 #include "tss/sim/forward_simulation.hpp"
 
@@ -46,6 +47,57 @@ static void BM_ForwardSimulation30sRk4(benchmark::State& state) {
   state.counters["rhs_evaluations"] = 4.0 * 30.0 * 32.0;
 }
 BENCHMARK(BM_ForwardSimulation30sRk4)->Unit(benchmark::kMicrosecond);
+
+// The nonlinear Bo-105 (issue 13's target: a derivative under 2 us): at 60 kt, in hover, and
+// with the dynamic-inflow state (no inflow iteration inside the derivative).
+template <typename Model>
+struct NonlinearAt {
+  Model model{io::load_builtin_helisim("bo105_nonlinear").configuration};
+  model::BasicTrimResult<Model::kStateSize> trim;
+  explicit NonlinearAt(double speed_mps) {
+    model::TrimRequest request{.speed_mps = speed_mps};
+    if (speed_mps < 1.0) request.condition = core::ExtraCondition::kHeading;
+    trim = model::trim(model, request);
+  }
+};
+using QuasiStatic = model::helisim::HelisimModel<>;
+using Dynamic = model::helisim::HelisimModel<model::helisim::InflowKind::kDynamic>;
+
+template <typename Model>
+void nonlinear_derivative(benchmark::State& state, double speed_mps) {
+  static const NonlinearAt<Model> f(speed_mps);
+  auto x = f.trim.state;
+  core::Control u = f.trim.control;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    benchmark::DoNotOptimize(u);
+    auto xdot = f.model.derivative(x, u);
+    benchmark::DoNotOptimize(xdot);
+  }
+}
+static void BM_NonlinearDerivative60kt(benchmark::State& s) {
+  nonlinear_derivative<QuasiStatic>(s, 30.87);
+}
+static void BM_NonlinearDerivativeHover(benchmark::State& s) {
+  nonlinear_derivative<QuasiStatic>(s, 0.0);
+}
+static void BM_NonlinearDynamicInflowDerivative60kt(benchmark::State& s) {
+  nonlinear_derivative<Dynamic>(s, 30.87);
+}
+BENCHMARK(BM_NonlinearDerivative60kt);
+BENCHMARK(BM_NonlinearDerivativeHover);
+BENCHMARK(BM_NonlinearDynamicInflowDerivative60kt);
+
+static void BM_NonlinearForwardSimulation30sRk4(benchmark::State& state) {
+  static const NonlinearAt<QuasiStatic> f(30.87);
+  const sim::ConstantControl u{f.trim.control};
+  for (auto _ : state) {
+    auto run = sim::simulate(f.model, f.trim.state, u, 0.0, 30.0);
+    benchmark::DoNotOptimize(run.state.back());
+  }
+  state.counters["rhs_evaluations"] = 4.0 * 30.0 * 32.0;
+}
+BENCHMARK(BM_NonlinearForwardSimulation30sRk4)->Unit(benchmark::kMicrosecond);
 
 // The two clocks a solve could time its phases with (inverse/verification.hpp).
 static void BM_PhaseClockRead(benchmark::State& s) {

@@ -248,6 +248,39 @@ TEST(HelisimModel, DerivativeIsFiniteOverTheEnvelope) {
   }
 }
 
+TEST(HelisimModel, ClockwiseRotorIsTheMirrorImage) {
+  // The same helicopter with the rotor turning the other way: mirrored state (v, p, r, phi,
+  // psi negated) gives mirrored loads (Y, L, N negated), X, Z and M unchanged.
+  model::helisim::Configuration c = test::configuration("bo105_nonlinear");
+  c.fin.incidence_rad = 0.0;  // the fin and tail rotor are not mirrored: take them out
+  c.tail_rotor.hub_position_B_m.setZero();
+  c.fin.area_m2 = 0.0;
+  const HelisimModel<> anticlockwise(c);
+  c.main_rotor.rotation = Rotation::kClockwise;
+  const HelisimModel<> clockwise(c);
+  core::State x = core::State::Zero();
+  const core::Vector3<double> v_B(35.0, 4.0, 2.0);
+  x(core::kPhi) = 0.1;
+  x(core::kTheta) = 0.05;
+  core::velocity_I(x) = core::dcm_IB(0.1, 0.05, 0.0) * v_B;
+  core::rates_B(x) << 0.1, 0.05, -0.08;
+  const core::Control u(0.02, -0.03, 0.21, 0.0);
+  core::State xm = core::State::Zero();
+  xm(core::kPhi) = -0.1;
+  xm(core::kTheta) = 0.05;
+  core::velocity_I(xm) = core::dcm_IB(-0.1, 0.05, 0.0) * core::Vector3<double>(35.0, -4.0, 2.0);
+  core::rates_B(xm) << -0.1, 0.05, 0.08;
+  const auto a = anticlockwise.evaluate(x, u).main_rotor;
+  const auto b = clockwise.evaluate(xm, u).main_rotor;
+  EXPECT_NEAR(b.force_B_N(0), a.force_B_N(0), 1e-6);
+  EXPECT_NEAR(b.force_B_N(1), -a.force_B_N(1), 1e-6);
+  EXPECT_NEAR(b.force_B_N(2), a.force_B_N(2), 1e-6);
+  EXPECT_NEAR(b.moment_B_Nm(0), -a.moment_B_Nm(0), 1e-5);
+  EXPECT_NEAR(b.moment_B_Nm(1), a.moment_B_Nm(1), 1e-5);
+  EXPECT_NEAR(b.moment_B_Nm(2), -a.moment_B_Nm(2), 1e-5);
+  EXPECT_GT(a.moment_B_Nm(2), 1000.0);  // the torque reaction is there to be mirrored
+}
+
 TEST(HelisimModel, DynamicInflowAtEquilibriumIsTheQuasiStaticModel) {
   const model::helisim::Configuration& c = test::configuration("bo105_nonlinear");
   const HelisimModel<InflowKind::kQuasiStatic> quasi(c);
@@ -279,8 +312,17 @@ TEST(HelisimModelFile, ShippedFilesAgreeWithTheLinearTablesMassAndInertia) {
     EXPECT_NEAR(c.mass.mass_kg, heli.mass.mass_kg, 1.0) << name;  // the Lynx differs by 1 kg
     EXPECT_EQ(c.mass.Ixx_kgm2, heli.mass.Ixx_kgm2) << name;
     EXPECT_EQ(c.mass.Ixz_kgm2, heli.mass.Ixz_kgm2) << name;
-    EXPECT_EQ(c.limits.min, heli.limits.min) << name;
-    EXPECT_EQ(c.limits.max, heli.limits.max) << name;
+    // The Puma's pedal range is mirrored for its clockwise rotor (puma_nonlinear.yaml).
+    const bool mirrored = c.main_rotor.rotation == model::helisim::Rotation::kClockwise;
+    for (int i = 0; i < core::kControlSize; ++i) {
+      if (mirrored && i == core::kDeltaP) {
+        EXPECT_EQ(c.limits.min(i), -heli.limits.max(i)) << name;
+        EXPECT_EQ(c.limits.max(i), -heli.limits.min(i)) << name;
+        continue;
+      }
+      EXPECT_EQ(c.limits.min(i), heli.limits.min(i)) << name << " " << i;
+      EXPECT_EQ(c.limits.max(i), heli.limits.max(i)) << name << " " << i;
+    }
   }
 }
 
@@ -314,9 +356,8 @@ TEST(HelisimModelFile, BadFilesGiveLocatedErrors) {
   EXPECT_EQ(load_error(good), "(no error)");
   // A missing rotor field names the field, at the section (its first line of entries).
   const std::string missing = replaced(good, "  chord_m: 0.27\n", "");
-  EXPECT_EQ(load_error(missing),
-            "bad.yaml:" + std::to_string(line_of(missing, "  radius_m: 4.91")) +
-                ": missing required field 'main_rotor.chord_m'");
+  EXPECT_EQ(load_error(missing), "bad.yaml:" + std::to_string(line_of(missing, "main_rotor:") + 1) +
+                                     ": missing required field 'main_rotor.chord_m'");
   // A negative radius names its line.
   const std::string negative = replaced(good, "radius_m: 4.91", "radius_m: -4.91");
   EXPECT_EQ(load_error(negative),

@@ -6,8 +6,8 @@
 # z down): above the c.g. is negative z.
 #
 # ASSUMPTIONS (stated, no source gives them):
-#  - Rotation: the main rotor turns anticlockwise seen from above and the tail rotor pushes
-#    to the right (+y). Evidence: Padfield's published Helisim Bo-105 tables, which this model
+#  - Rotation (main_rotor.rotation): the main rotor turns anticlockwise seen from above and
+#    the tail rotor pushes to the right (+y). Evidence: Padfield's published Helisim Bo-105 tables, which this model
 #    is validated against, have N_theta0 = +19.7 (more collective yaws the nose right: torque
 #    reaction of an anticlockwise rotor), Y_theta0tr = +5.04 and a positive hover trim
 #    theta_0tr (tail-rotor thrust to the right).
@@ -44,6 +44,7 @@ inflow:
   wake_skew_gradient: true  # Coleman, k_x = tan(chi/2) (HEROES default)
   moment_driven_harmonics: false  # Pitt-Peters static first harmonic; off: Helisim has none
 main_rotor:
+  rotation: anticlockwise  # seen from above; evidence: N_theta0 = +19.7, L_theta1c = -170 in the published hover table
   radius_m: 4.91
   omega_radps: 44.4
   blade_count: 4

@@ -37,6 +37,7 @@ inflow:
   wake_skew_gradient: true
   moment_driven_harmonics: false
 main_rotor:
+  rotation: anticlockwise  # seen from above; evidence: N_theta0 = +17.3, L_theta1c = -153 in the published hover table
   radius_m: 6.4
   omega_radps: 35.63
   blade_count: 4

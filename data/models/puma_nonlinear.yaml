@@ -5,6 +5,11 @@
 # three helicopters: see bo105_nonlinear.yaml's header.
 #
 # ASSUMPTIONS specific to the Puma:
+#  - The main rotor turns CLOCKWISE seen from above (the real SA330's sense), unlike the
+#    Bo-105 and Lynx: Padfield's Puma tables have N_theta0 = -12.1 and L_theta1c = +23.1 in
+#    hover, the mirror image of the other two. The tail-rotor thrust keeps +y for positive
+#    theta_0tr (the tables' Y_theta0tr = +3.85 like the others), so its trim theta_0tr is
+#    negative.
 #  - Hinge offset 0 with the centre spring K_beta (rigidPuma.m; its variants combine e = 0.64 m
 #    with the same spring, which would count the stiffness twice).
 #  - delta2 = 0 (not given); delta0 = 0.008.
@@ -16,7 +21,10 @@
 #    (Puma.m has -0.0175).
 #  - Fuselage moments read as N ft like the Bo-105's (moment_scale 0.3048; see
 #    bo105_nonlinear.yaml); not checked against the Puma's own tables.
-#  - Control ranges: the same ASSUMED blade-pitch ranges as data/models/puma.yaml.
+#  - Control ranges: the same ASSUMED blade-pitch ranges as data/models/puma.yaml except the
+#    tail rotor's, mirrored to -25..10 deg: with the clockwise rotor the hover trim needs
+#    theta_0tr = -9.9 deg, at the edge of the linear file's -10..25 (whose absolute trim is the
+#    Bo-105's stand-in).
 name: "SA330 Puma (Helisim-level nonlinear)"
 source: "Padfield 2007, App. 4B configuration data (HEROES transcription); see header"
 model: helisim
@@ -28,12 +36,13 @@ control_limits_deg:  # [min, max], ASSUMED
   theta_0: [0.0, 24.0]
   theta_1s: [-12.0, 12.0]
   theta_1c: [-8.0, 8.0]
-  theta_0tr: [-10.0, 25.0]
+  theta_0tr: [-25.0, 10.0]   # the mirror image of the others' assumed -10..25 (see header)
 inflow:
   model: quasi_static
   wake_skew_gradient: true
   moment_driven_harmonics: false
 main_rotor:
+  rotation: clockwise  # seen from above; evidence: N_theta0 = -12.1 (more collective yaws the nose left) and L_theta1c = +23.1 in the published hover table
   radius_m: 7.5
   omega_radps: 27.0
   blade_count: 4

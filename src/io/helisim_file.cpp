@@ -119,12 +119,20 @@ HelisimFile parse_document(const std::string& yaml_text, const std::string& file
     c.inflow_harmonics.moment_driven = in.flag("moment_driven_harmonics", false);
   }
 
-  const SectionReader mr =
-      section(r, root, "main_rotor",
-              {"radius_m", "omega_radps", "blade_count", "chord_m", "lift_slope_per_rad",
-               "twist_rad", "profile_drag_delta0", "profile_drag_delta2", "flap_spring_Nm_per_rad",
-               "flap_inertia_kgm2", "shaft_tilt_forward_rad", "hub_position_m"});
+  const SectionReader mr = section(
+      r, root, "main_rotor",
+      {"rotation", "radius_m", "omega_radps", "blade_count", "chord_m", "lift_slope_per_rad",
+       "twist_rad", "profile_drag_delta0", "profile_drag_delta2", "flap_spring_Nm_per_rad",
+       "flap_inertia_kgm2", "shaft_tilt_forward_rad", "hub_position_m"});
   auto& rotor = c.main_rotor;
+  if (mr.node["rotation"]) {
+    const std::string sense = mr.node["rotation"].Scalar();
+    if (sense == "clockwise")
+      rotor.rotation = model::helisim::Rotation::kClockwise;
+    else if (sense != "anticlockwise")
+      r.fail(mr.node["rotation"],
+             "main_rotor.rotation: expected anticlockwise or clockwise, got '" + sense + "'");
+  }
   rotor.radius_m = mr.positive("radius_m");
   rotor.omega_radps = mr.positive("omega_radps");
   rotor.blade_count = mr.count("blade_count", 2);
@@ -139,7 +147,7 @@ HelisimFile parse_document(const std::string& yaml_text, const std::string& file
   rotor.hub_position_B_m = mr.position("hub_position_m");
 
   const SectionReader tr = section(r, root, "tail_rotor",
-                                   {"radius_m", "omega_radps", "blade_count", "chord_m",
+                                   {"rotation", "radius_m", "omega_radps", "blade_count", "chord_m",
                                     "lift_slope_per_rad", "profile_drag_delta0", "hub_position_m"});
   auto& tail = c.tail_rotor;
   tail.radius_m = tr.positive("radius_m");

@@ -60,6 +60,12 @@ struct DiscSolution {
 namespace detail {
 
 inline constexpr int kAzimuths = 6;
+// cos and sin of the azimuths 2 pi j / 6, j = 0..5 (tabulated: the trigonometric calls
+// would otherwise cost a third of an evaluation).
+inline constexpr double kHalfRoot3 = 0.8660254037844386;
+inline constexpr double kCos[kAzimuths] = {1.0, 0.5, -0.5, -1.0, -0.5, 0.5};
+inline constexpr double kSin[kAzimuths] = {0.0, kHalfRoot3,  kHalfRoot3,
+                                           0.0, -kHalfRoot3, -kHalfRoot3};
 inline constexpr double kGaussNodes[3] = {0.5 - 0.5 * 0.7745966692414834, 0.5,
                                           0.5 + 0.5 * 0.7745966692414834};
 inline constexpr double kGaussWeights[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
@@ -86,8 +92,7 @@ AffineDisc<Scalar> gather(const DiscConstants& k, const DiscInput<Scalar>& in,
                           const Scalar& lambda_i0, const Scalar& k_x) {
   AffineDisc<Scalar> a;
   for (int j = 0; j < kAzimuths; ++j) {
-    const double psi = 2.0 * M_PI * j / kAzimuths;
-    const double c = std::cos(psi), s = std::sin(psi);
+    const double c = kCos[j], s = kSin[j];
     const Scalar theta_cyclic = in.theta1c * c + in.theta1s * s;
     for (int i = 0; i < 3; ++i) {
       const double r = kGaussNodes[i];
@@ -195,8 +200,7 @@ void integrate_loads(const DiscConstants& k, const DiscInput<Scalar>& in, DiscSo
   Scalar CT(0), CX(0), CY(0), CQ(0);
   const Scalar b0 = s.flapping(0), b1c = s.flapping(1), b1s = s.flapping(2);
   for (int j = 0; j < kAzimuths; ++j) {
-    const double psi = 2.0 * M_PI * j / kAzimuths;
-    const double c = std::cos(psi), sn = std::sin(psi);
+    const double c = detail::kCos[j], sn = detail::kSin[j];
     const Scalar theta_cyclic = in.theta1c * c + in.theta1s * sn;
     const Scalar beta = b0 + b1c * c + b1s * sn;
     const Scalar beta_prime = -b1c * sn + b1s * c;

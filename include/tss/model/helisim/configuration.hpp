@@ -13,9 +13,15 @@
 
 namespace tss::model::helisim {
 
+// Which way the main rotor turns, seen from above. The cyclic keeps its meaning relative to
+// the rotation (azimuth from the tail in the direction of rotation, Padfield's convention), so
+// a clockwise rotor is the mirror image of an anticlockwise one in the x-z plane.
+enum class Rotation { kAnticlockwise, kClockwise };
+
 // Main rotor: rigid blades on a centre spring (the hingeless hub's equivalent), linear twist,
-// constant chord. Turns anticlockwise seen from above (Helisim's convention; see README).
+// constant chord.
 struct MainRotorData {
+  Rotation rotation = Rotation::kAnticlockwise;
   double radius_m = 0.0;
   double omega_radps = 0.0;
   int blade_count = 0;

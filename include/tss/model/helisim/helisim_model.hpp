@@ -103,8 +103,16 @@ class HelisimModel {
     const MainRotorData& mr = c_.main_rotor;
     const double tip = mr.tip_speed_mps();
     const core::Matrix3<Scalar> S = shaft_from_body_.template cast<Scalar>();
-    const core::Vector3<Scalar> v_hub_s = S * velocity_at(mr.hub_position_B_m);
-    const core::Vector3<Scalar> omega_s = S * omega_B;
+    // A clockwise rotor is computed as the anticlockwise one of the mirror image (y -> -y;
+    // the angular velocity, a pseudo-vector, keeps q and changes p and r).
+    const bool mirrored = mr.rotation == Rotation::kClockwise;
+    core::Vector3<Scalar> v_hub_s = S * velocity_at(mr.hub_position_B_m);
+    core::Vector3<Scalar> omega_s = S * omega_B;
+    if (mirrored) {
+      v_hub_s(1) = -v_hub_s(1);
+      omega_s(0) = -omega_s(0);
+      omega_s(2) = -omega_s(2);
+    }
     const Scalar psi_w = atan2(v_hub_s(1), v_hub_s(0));
     const Scalar cw = cos(psi_w), sw = sin(psi_w);
     e.sideslip_hub_wind_rad = psi_w;
@@ -137,13 +145,18 @@ class HelisimModel {
     e.flapping_shaft << e.disc.flapping(0), b1c_w * cw + b1s_w * sw, b1s_w * cw - b1c_w * sw;
     // Forces: hub-wind -> shaft; the spring moment of the tilted disc, -(Nb/2) K_beta beta.
     const Scalar X_w = Scalar(force_scale) * e.disc.C_X, Y_w = Scalar(force_scale) * e.disc.C_Y;
-    const core::Vector3<Scalar> force_s(X_w * cw - Y_w * sw, X_w * sw + Y_w * cw,
-                                        Scalar(-force_scale) * e.disc.C_T);
+    core::Vector3<Scalar> force_s(X_w * cw - Y_w * sw, X_w * sw + Y_w * cw,
+                                  Scalar(-force_scale) * e.disc.C_T);
     const Scalar spring = Scalar(-0.5 * mr.blade_count * mr.flap_spring_Nm_per_rad);
     const Scalar torque = Scalar(force_scale * mr.radius_m) * e.disc.C_Q;
     // Anticlockwise seen from above: the torque reaction on the fuselage is about +z_s.
-    const core::Vector3<Scalar> hub_moment_s(spring * e.flapping_shaft(2),
-                                             spring * e.flapping_shaft(1), torque);
+    core::Vector3<Scalar> hub_moment_s(spring * e.flapping_shaft(2), spring * e.flapping_shaft(1),
+                                       torque);
+    if (mirrored) {  // back from the mirror image: Y, L and N change sign
+      force_s(1) = -force_s(1);
+      hub_moment_s(0) = -hub_moment_s(0);
+      hub_moment_s(2) = -hub_moment_s(2);
+    }
     const core::Matrix3<Scalar> body_from_shaft = S.transpose();
     e.main_rotor.add_at(mr.hub_position_B_m, body_from_shaft * force_s);
     e.main_rotor.moment_B_Nm += body_from_shaft * hub_moment_s;
