@@ -32,3 +32,4 @@ print(f"slalom: bank {min(slalom['phi_deg']):.1f} to {max(slalom['phi_deg']):.1f
       f"within {worst(slalom['theta_deg'], slalom['theta_cmd_deg']):.3f} deg of its command, "
       f"altitude error {worst(slalom['R_D'], slalom['R_D_des']):.3f} m")
 PY
+"$python" tools/plot_trim_validation.py -o docs/figures  # the nonlinear Bo-105 trim

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Runs tss_inverse on the shipped maneuvers and prints the README's result tables (Markdown).
 
-Usage: python3 tools/results_table.py [BUILD_DIR]   (default build/release; needs only the
-standard library). Each figure is read from the command's JSON report.
+Usage: python3 tools/results_table.py [BUILD_DIR] [--nonlinear]   (default build/release;
+needs only the standard library). Each figure is read from the command's JSON report.
+--nonlinear prints only the README's nonlinear-model table (the paper's maneuvers on the
+Helisim-level models, three methods).
 """
 import json
 import pathlib
@@ -11,7 +13,8 @@ import sys
 import tempfile
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-EXE = ROOT / (sys.argv[1] if len(sys.argv) > 1 else "build/release") / "apps/tss_inverse/tss_inverse"
+ARGS = [a for a in sys.argv[1:] if not a.startswith("--")]
+EXE = ROOT / (ARGS[0] if ARGS else "build/release") / "apps/tss_inverse/tss_inverse"
 MANEUVERS = ["hurdle_hop", "slalom_sideslip", "slalom_heading", "side_step",
              "turn_left_40s", "turn_right_40s", "turn_left_20s", "turn_right_20s"]
 
@@ -75,7 +78,21 @@ HEADER = ("| {} | status | max error (m) | final error (m) | peak p/q/r (deg/s) 
           "|---|---|---|---|---|---|---|---|---|")
 
 
+def nonlinear():
+    print("\n**Nonlinear Helisim-level models: drift-corrected TSS (default), the paper's scheme and LO**\n")
+    print(HEADER.format("vehicle / maneuver / method"))
+    for heli in ["bo105_nonlinear", "lynx_nonlinear", "puma_nonlinear"]:
+        maneuvers = MANEUVERS if heli == "bo105_nonlinear" else ["hurdle_hop", "side_step", "slalom_sideslip", "turn_left_40s"]
+        for m in maneuvers:
+            for label, args in [("tss", []), ("tss paper", ["--no-drift-correction"]), ("lo", ["--method", "lo"])]:
+                r, code = run(variant(m, model=heli), m, *args)
+                print(row(f"{heli} {m} {label}", r, code))
+
+
 def main():
+    if "--nonlinear" in sys.argv:
+        nonlinear()
+        return
     for scheme, args in [("drift-corrected (default)", []), ("paper scheme (--no-drift-correction)",
                                                                ["--no-drift-correction"])]:
         print(f"\n**Bo-105, {scheme}**\n")
