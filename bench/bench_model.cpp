@@ -37,14 +37,19 @@ static void BM_ModelDerivative(benchmark::State& state) {
 }
 BENCHMARK(BM_ModelDerivative);
 
-static void BM_ForwardSimulation30sRk4(benchmark::State& state) {
-  const auto& f = fixture();
+// A 30 s RK4 flight of the trim, the unit of the solvers' forward_sims counters.
+template <typename Fixture>
+void forward_simulation_30s(benchmark::State& state, const Fixture& f) {
   const sim::ConstantControl u{f.trim.control};
   for (auto _ : state) {
     auto run = sim::simulate(f.model, f.trim.state, u, 0.0, 30.0);
     benchmark::DoNotOptimize(run.state.back());
   }
   state.counters["rhs_evaluations"] = 4.0 * 30.0 * 32.0;
+}
+
+static void BM_ForwardSimulation30sRk4(benchmark::State& state) {
+  forward_simulation_30s(state, fixture());
 }
 BENCHMARK(BM_ForwardSimulation30sRk4)->Unit(benchmark::kMicrosecond);
 
@@ -90,12 +95,7 @@ BENCHMARK(BM_NonlinearDynamicInflowDerivative60kt);
 
 static void BM_NonlinearForwardSimulation30sRk4(benchmark::State& state) {
   static const NonlinearAt<QuasiStatic> f(30.87);
-  const sim::ConstantControl u{f.trim.control};
-  for (auto _ : state) {
-    auto run = sim::simulate(f.model, f.trim.state, u, 0.0, 30.0);
-    benchmark::DoNotOptimize(run.state.back());
-  }
-  state.counters["rhs_evaluations"] = 4.0 * 30.0 * 32.0;
+  forward_simulation_30s(state, f);
 }
 BENCHMARK(BM_NonlinearForwardSimulation30sRk4)->Unit(benchmark::kMicrosecond);
 

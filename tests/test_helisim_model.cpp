@@ -10,6 +10,8 @@
 #include "model_fixtures.hpp"
 #include "tss/io/helisim_file.hpp"
 #include "tss/io/input_error.hpp"
+#include "tss/io/maneuver_file.hpp"
+#include "tss/io/model_file.hpp"
 #include "tss/model/helisim/helisim_model.hpp"
 #include "tss/model/linearize.hpp"
 #include "tss/model/trim.hpp"
@@ -378,4 +380,26 @@ TEST(HelisimModelFile, BadFilesGiveLocatedErrors) {
       std::string::npos);
   EXPECT_NE(load_error(replaced(good, "model: quasi_static", "model: lagged")).find("inflow.model"),
             std::string::npos);
+  // The rotation sense belongs to the main rotor only.
+  EXPECT_NE(load_error(replaced(good, "tail_rotor:\n", "tail_rotor:\n  rotation: clockwise\n"))
+                .find("unknown key 'rotation' in tail_rotor"),
+            std::string::npos);
+  EXPECT_NE(load_error(replaced(good, "rotation: anticlockwise", "rotation: widdershins"))
+                .find("main_rotor.rotation: expected anticlockwise or clockwise"),
+            std::string::npos);
+}
+
+TEST(HelisimModelFile, ADirectoryIsNotAModelFileAndNothingThrowsButInputError) {
+  // Found by the fuzzer: model.file naming a directory made the kind check throw
+  // std::ios_failure out of yaml-cpp.
+  EXPECT_FALSE(io::is_helisim_file(io::data_directory()));
+  EXPECT_FALSE(io::is_model_file(io::data_directory()));
+  const std::string maneuver =
+      "model:\n  file: .\ntrajectory:\n  kind: side_step\nconstraint:\n  heading_deg: 0\n";
+  try {
+    io::parse_maneuver(maneuver, "m.yaml", io::data_directory());
+    ADD_FAILURE() << "no error";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot read"), std::string::npos) << e.what();
+  }
 }

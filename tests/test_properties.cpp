@@ -1,7 +1,8 @@
 // Property-based tests over maneuver files: a generator with a fixed seed writes random but
 // well-formed files (the four built-in trajectory kinds, each parameter present or left to
 // its default, values across and beyond their valid ranges: zero, negative, huge, tiny,
-// non-finite; the three helicopters; every method and scheme; both integrators), reads each
+// non-finite; the three helicopters, linear and nonlinear; every method and scheme; both
+// integrators), reads each
 // through the I/O layer and flies it through the library entry point. Properties:
 //  - nothing throws but io::InputError, and an InputError names this file, a line that
 //    exists in it, and a field of the file or its section;
@@ -86,7 +87,10 @@ class Generator {
 
   std::vector<Entry> maneuver() {
     std::vector<Entry> e;
-    e.push_back({"model", "builtin", pick({"bo105", "lynx", "puma"})});
+    // The linear tables twice as often as the nonlinear models (whose solves cost 14 times more).
+    e.push_back({"model", "builtin",
+                 pick({"bo105", "lynx", "puma", "bo105", "lynx", "puma", "bo105_nonlinear",
+                       "lynx_nonlinear", "puma_nonlinear"})});
     if (chance(0.2)) e.push_back({"model", "trim_speed", number(0.0, 60.0)});
     const std::string kind = pick({"hurdle_hop", "slalom", "side_step", "turn"});
     e.push_back({"trajectory", "kind", kind});
@@ -175,7 +179,11 @@ Verdict check(const std::vector<Entry>& entries) {
   }
   inverse::InverseResult r;
   try {
-    r = inverse::solve(io::make_model(m), *m.trajectory, m.constraint, m.solver);
+    r = std::visit(
+        [&](const auto& model) {
+          return inverse::solve(model, *m.trajectory, m.constraint, m.solver);
+        },
+        io::make_any_model(m));
   } catch (const std::exception& e) {
     return fail(std::string("solve threw ") + e.what());
   }

@@ -67,6 +67,16 @@ SectionReader section(const detail::FieldReader& r, const YAML::Node& root, cons
   return SectionReader{r, node, name};
 }
 
+void read_disc(const SectionReader& s, model::helisim::RotorDisc& disc) {
+  disc.radius_m = s.positive("radius_m");
+  disc.omega_radps = s.positive("omega_radps");
+  disc.blade_count = s.count("blade_count", 2);
+  disc.chord_m = s.positive("chord_m");
+  disc.lift_slope_per_rad = s.positive("lift_slope_per_rad");
+  disc.profile_drag_delta0 = s.non_negative("profile_drag_delta0");
+  disc.hub_position_B_m = s.position("hub_position_m");
+}
+
 void read_surface(const SectionReader& s, model::helisim::SurfaceData& surface) {
   surface.area_m2 = s.positive("area_m2");
   surface.lift_slope_per_rad = s.non_negative("lift_slope_per_rad");
@@ -133,30 +143,17 @@ HelisimFile parse_document(const std::string& yaml_text, const std::string& file
       r.fail(mr.node["rotation"],
              "main_rotor.rotation: expected anticlockwise or clockwise, got '" + sense + "'");
   }
-  rotor.radius_m = mr.positive("radius_m");
-  rotor.omega_radps = mr.positive("omega_radps");
-  rotor.blade_count = mr.count("blade_count", 2);
-  rotor.chord_m = mr.positive("chord_m");
-  rotor.lift_slope_per_rad = mr.positive("lift_slope_per_rad");
+  read_disc(mr, rotor);
   rotor.twist_rad = mr.number("twist_rad");
-  rotor.profile_drag_delta0 = mr.non_negative("profile_drag_delta0");
   rotor.profile_drag_delta2 = mr.non_negative("profile_drag_delta2");
   rotor.flap_spring_Nm_per_rad = mr.non_negative("flap_spring_Nm_per_rad");
   rotor.flap_inertia_kgm2 = mr.positive("flap_inertia_kgm2");
   rotor.shaft_tilt_forward_rad = mr.number("shaft_tilt_forward_rad");
-  rotor.hub_position_B_m = mr.position("hub_position_m");
 
   const SectionReader tr = section(r, root, "tail_rotor",
-                                   {"rotation", "radius_m", "omega_radps", "blade_count", "chord_m",
+                                   {"radius_m", "omega_radps", "blade_count", "chord_m",
                                     "lift_slope_per_rad", "profile_drag_delta0", "hub_position_m"});
-  auto& tail = c.tail_rotor;
-  tail.radius_m = tr.positive("radius_m");
-  tail.omega_radps = tr.positive("omega_radps");
-  tail.blade_count = tr.count("blade_count", 2);
-  tail.chord_m = tr.positive("chord_m");
-  tail.lift_slope_per_rad = tr.positive("lift_slope_per_rad");
-  tail.profile_drag_delta0 = tr.non_negative("profile_drag_delta0");
-  tail.hub_position_B_m = tr.position("hub_position_m");
+  read_disc(tr, c.tail_rotor);
 
   const SectionReader fu =
       section(r, root, "fuselage",
@@ -201,8 +198,8 @@ bool is_helisim_file(const std::string& path) {
     const YAML::Node root = YAML::LoadFile(path);
     return root.IsMap() && root["model"] && root["model"].IsScalar() &&
            root["model"].Scalar() == "helisim";
-  } catch (const YAML::Exception&) {
-    return false;
+  } catch (const std::exception&) {  // YAML errors, and a directory or unreadable file
+    return false;                    // (std::ios_failure): the loader reports those
   }
 }
 

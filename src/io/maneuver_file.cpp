@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 #include "text_file.hpp"
 #include "trajectory_table.hpp"
@@ -23,6 +24,10 @@ double Maneuver::aerodynamics_speed_mps() const {
 }
 
 model::LinearAeroModel make_model(const Maneuver& m) {
+  if (m.nonlinear) {
+    throw std::invalid_argument(m.file + ": the maneuver's model is nonlinear (" +
+                                m.nonlinear->configuration.name + "): use make_any_model");
+  }
   return model::make_model(m.helicopter, m.aerodynamics_speed_mps(), m.selection);
 }
 

@@ -101,8 +101,8 @@ bool is_model_file(const std::string& path) {
   try {
     const YAML::Node root = YAML::LoadFile(path);
     return root.IsMap() && root["flight_conditions"];
-  } catch (const YAML::Exception&) {
-    return false;  // the maneuver loader will report the problem
+  } catch (const std::exception&) {  // YAML errors, a directory or unreadable file
+    return false;                    // (std::ios_failure): the loaders report those
   }
 }
 

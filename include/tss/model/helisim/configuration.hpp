@@ -6,6 +6,7 @@
 // y right, z down), so a part above the c.g. has a negative z.
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "tss/core/state.hpp"
 #include "tss/model/control_limits.hpp"
@@ -18,26 +19,31 @@ namespace tss::model::helisim {
 // a clockwise rotor is the mirror image of an anticlockwise one in the x-z plane.
 enum class Rotation { kAnticlockwise, kClockwise };
 
-// Main rotor: rigid blades on a centre spring (the hingeless hub's equivalent), linear twist,
-// constant chord.
-struct MainRotorData {
-  Rotation rotation = Rotation::kAnticlockwise;
+// What every rotor disc has: size, speed, blades, section lift and drag, where its hub is.
+struct RotorDisc {
   double radius_m = 0.0;
   double omega_radps = 0.0;
   int blade_count = 0;
   double chord_m = 0.0;
   double lift_slope_per_rad = 0.0;   // a0
-  double twist_rad = 0.0;            // theta_tw, root to tip (negative: washout)
-  double profile_drag_delta0 = 0.0;  // cd = delta0 + delta2 * C_T^2 (Padfield's form)
-  double profile_drag_delta2 = 0.0;
-  double flap_spring_Nm_per_rad = 0.0;  // K_beta
-  double flap_inertia_kgm2 = 0.0;       // I_beta
-  double shaft_tilt_forward_rad = 0.0;  // gamma_s
+  double profile_drag_delta0 = 0.0;  // cd = delta0 (+ delta2 C_T^2 on the main rotor)
   core::Vector3<double> hub_position_B_m = core::Vector3<double>::Zero();
 
   double solidity() const { return blade_count * chord_m / (M_PI * radius_m); }
   double tip_speed_mps() const { return omega_radps * radius_m; }
   double disc_area_m2() const { return M_PI * radius_m * radius_m; }
+};
+
+// Main rotor: rigid blades on a centre spring (the hingeless hub's equivalent), linear twist,
+// constant chord.
+struct MainRotorData : RotorDisc {
+  Rotation rotation = Rotation::kAnticlockwise;
+  double twist_rad = 0.0;               // theta_tw, root to tip (negative: washout)
+  double profile_drag_delta2 = 0.0;     // Padfield's lift-dependent term
+  double flap_spring_Nm_per_rad = 0.0;  // K_beta
+  double flap_inertia_kgm2 = 0.0;       // I_beta
+  double shaft_tilt_forward_rad = 0.0;  // gamma_s
+
   // Lock number gamma = rho c a0 R^4 / I_beta.
   double lock_number(double air_density_kgpm3) const {
     return air_density_kgpm3 * chord_m * lift_slope_per_rad * std::pow(radius_m, 4) /
@@ -49,21 +55,8 @@ struct MainRotorData {
   }
 };
 
-// Tail rotor: rigid blades, no twist, thrust along +y body (it balances the torque of an
-// anticlockwise main rotor).
-struct TailRotorData {
-  double radius_m = 0.0;
-  double omega_radps = 0.0;
-  int blade_count = 0;
-  double chord_m = 0.0;
-  double lift_slope_per_rad = 0.0;
-  double profile_drag_delta0 = 0.0;
-  core::Vector3<double> hub_position_B_m = core::Vector3<double>::Zero();
-
-  double solidity() const { return blade_count * chord_m / (M_PI * radius_m); }
-  double tip_speed_mps() const { return omega_radps * radius_m; }
-  double disc_area_m2() const { return M_PI * radius_m * radius_m; }
-};
+// Tail rotor: rigid blades, no twist, thrust along +y body for positive collective.
+struct TailRotorData : RotorDisc {};
 
 // Fuselage forces and moments as cubic polynomials in incidence alpha_f (X, Z, M) and
 // sideslip beta_f (Y, N), in N and N m at a reference speed and density; they scale with the
@@ -130,26 +123,28 @@ inline bool Configuration::is_valid(std::string* why) const {
   if (!positive(mass.mass_kg)) return fail("mass_kg", "must be positive");
   if (!mass.is_valid())
     return fail("inertia_kgm2", "must be positive with Ixx * Izz > Ixz^2 (a physical inertia)");
+  for (const auto& [disc, section_name] :
+       {std::pair<const RotorDisc*, const char*>{&main_rotor, "main_rotor"},
+        {&tail_rotor, "tail_rotor"}}) {
+    const std::string section = section_name;
+    if (!positive(disc->radius_m)) return fail((section + ".radius_m").c_str(), "must be positive");
+    if (!positive(disc->omega_radps))
+      return fail((section + ".omega_radps").c_str(), "must be positive");
+    if (disc->blade_count < 2)
+      return fail((section + ".blade_count").c_str(), "must be at least 2");
+    if (!positive(disc->chord_m)) return fail((section + ".chord_m").c_str(), "must be positive");
+    if (!positive(disc->lift_slope_per_rad))
+      return fail((section + ".lift_slope_per_rad").c_str(), "must be positive");
+    if (!(disc->profile_drag_delta0 >= 0.0))
+      return fail((section + ".profile_drag_delta0").c_str(), "must be zero or positive");
+  }
   const MainRotorData& mr = main_rotor;
-  if (!positive(mr.radius_m)) return fail("main_rotor.radius_m", "must be positive");
-  if (!positive(mr.omega_radps)) return fail("main_rotor.omega_radps", "must be positive");
-  if (mr.blade_count < 2) return fail("main_rotor.blade_count", "must be at least 2");
-  if (!positive(mr.chord_m)) return fail("main_rotor.chord_m", "must be positive");
-  if (!positive(mr.lift_slope_per_rad))
-    return fail("main_rotor.lift_slope_per_rad", "must be positive");
   if (!positive(mr.flap_inertia_kgm2))
     return fail("main_rotor.flap_inertia_kgm2", "must be positive");
   if (!(mr.flap_spring_Nm_per_rad >= 0.0))
     return fail("main_rotor.flap_spring_Nm_per_rad", "must be zero or positive");
-  if (!(mr.profile_drag_delta0 >= 0.0 && mr.profile_drag_delta2 >= 0.0))
-    return fail("main_rotor.profile_drag", "delta0 and delta2 must be zero or positive");
-  const TailRotorData& tr = tail_rotor;
-  if (!positive(tr.radius_m)) return fail("tail_rotor.radius_m", "must be positive");
-  if (!positive(tr.omega_radps)) return fail("tail_rotor.omega_radps", "must be positive");
-  if (tr.blade_count < 2) return fail("tail_rotor.blade_count", "must be at least 2");
-  if (!positive(tr.chord_m)) return fail("tail_rotor.chord_m", "must be positive");
-  if (!positive(tr.lift_slope_per_rad))
-    return fail("tail_rotor.lift_slope_per_rad", "must be positive");
+  if (!(mr.profile_drag_delta2 >= 0.0))
+    return fail("main_rotor.profile_drag_delta2", "must be zero or positive");
   if (!(fuselage.reference_speed_mps > 0.0 && fuselage.reference_density_kgpm3 > 0.0))
     return fail("fuselage.reference", "speed and density must be positive");
   if (!(fuselage.valid_angle_rad > 0.0 && fuselage.valid_angle_rad <= M_PI / 2))
