@@ -3,6 +3,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
+
 #include "control_limits_field.hpp"
 #include "text_file.hpp"
 #include "tss/core/units.hpp"
@@ -194,6 +196,9 @@ HelisimFile load_helisim_file(const std::string& path) {
 }
 
 bool is_helisim_file(const std::string& path) {
+  // Only regular files: yaml-cpp leaks its buffers when reading a directory fails.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;
   try {
     const YAML::Node root = YAML::LoadFile(path);
     return root.IsMap() && root["model"] && root["model"].IsScalar() &&

@@ -3,6 +3,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
+
 #include "control_limits_field.hpp"
 #include "text_file.hpp"
 #include "tss/core/units.hpp"
@@ -98,6 +100,9 @@ model::Helicopter parse_model(const std::string& yaml_text, const std::string& f
 }
 
 bool is_model_file(const std::string& path) {
+  // Only regular files: yaml-cpp leaks its buffers when reading a directory fails.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;
   try {
     const YAML::Node root = YAML::LoadFile(path);
     return root.IsMap() && root["flight_conditions"];
