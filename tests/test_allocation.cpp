@@ -92,13 +92,38 @@ TEST(Allocation, FastProblemIntervalsAllocateNothing) {
   EXPECT_GT(x(core::kTheta), x0(core::kTheta) + 0.005);  // it did pitch up
 }
 
+// The same fast problem in hold mode, asked for a pitch-up far beyond the cyclic: the
+// box-constrained solve (27 active sets, each a fixed-size decomposition) allocates nothing.
+TEST(Allocation, HeldFastProblemAllocatesNothing) {
+  const auto m = model::make_model(test::helicopter("bo105"), 30.87);
+  sim::CountedDynamics f(m);
+  inverse::TssOptions options;
+  options.saturation = inverse::SaturationMode::kHold;
+  inverse::FastProblem fast(f, options);
+  const core::State x0 = model::reference_state(m.reference());
+  const core::Control u0 = m.reference().controls;
+  inverse::SlowControl z0(u0(core::kDeltaC), x0(core::kPhi), x0(core::kTheta), x0(core::kPsi));
+  inverse::CommandSpline commands(0.0, options.slow_step_s, z0);
+  commands.push_node(z0, inverse::SlowControl::Zero());
+  const core::Vector3<double> target(x0(core::kPhi), x0(core::kTheta) + 0.4, x0(core::kPsi));
+  const core::Vector3<double> u_fast(u0(core::kDeltaA), u0(core::kDeltaB), u0(core::kDeltaP));
+  fast.solve(x0, 0.0, commands, target, core::Vector3<double>::Zero(), u_fast);  // warm up
+  const long before = g_allocations.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  const auto r = fast.solve(x0, 0.0, commands, target, core::Vector3<double>::Zero(), u_fast);
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(r.status, core::SolverStatus::kConverged);
+  EXPECT_TRUE(r.any_held());
+}
+
 // A whole solve allocates only while it sets up (result storage sized for the maneuver, the
 // NLopt handle): the 60 s hurdle-hop makes exactly as many allocations as the 30 s one, so
 // no interval of the slow problem, the fast problem, LO or the verification allocates, and
 // Eigen never allocates at all. (NLopt's SLSQP mallocs its work arrays inside every
 // nlopt_optimize call; that C allocation is outside this counter and outside our control.)
 struct SolveAllocations {
-  long tss_drift, tss_paper, lo;
+  long tss_drift, tss_paper, lo, tss_hold;
 };
 
 template <typename Model>
@@ -130,6 +155,11 @@ SolveAllocations allocations_of(const Model& m, const trajectory::HurdleHop& hop
     return inverse::LoSolver(m, *desired, sideslip, inverse::LoOptions{})
         .solve(trim.state, trim.control);
   });
+  inverse::TssOptions hold;
+  hold.saturation = inverse::SaturationMode::kHold;
+  counts.tss_hold = count([&] {
+    return inverse::TssSolver(m, *desired, sideslip, hold).solve(trim.state, trim.control);
+  });
   return counts;
 }
 
@@ -140,6 +170,8 @@ TEST(Allocation, WholeSolvesAllocateOnlyInSetUp) {
   EXPECT_EQ(twice.tss_drift, once.tss_drift);
   EXPECT_EQ(twice.tss_paper, once.tss_paper);
   EXPECT_EQ(twice.lo, once.lo);
+  EXPECT_EQ(twice.tss_hold, once.tss_hold);  // hold mode, nothing held: no more than stop
+  EXPECT_EQ(once.tss_hold, once.tss_drift);
   EXPECT_LT(once.tss_drift, 40);  // a handful of reserve() calls, not one per interval
   EXPECT_LT(once.lo, 40);
 }

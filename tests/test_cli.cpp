@@ -100,8 +100,9 @@ TEST_P(PaperManeuver, PaperSchemeRunsToCompletion) {
 }
 
 // The baselines on every shipped maneuver: LO converges on all of them, and so does the
-// integration method except on the hurdle-hop, where it diverges until delta_A saturates at
-// 14.56 s (README, baselines: the inverse of its marginally unstable transmission zeros).
+// integration method except on the hurdle-hop, where it diverges until delta_A needs more
+// than its rate limit at 14.44 s (README, baselines: the inverse of its marginally unstable
+// transmission zeros; without rate limits its position limit stops it at 14.56 s).
 TEST_P(PaperManeuver, BaselinesConvergeExceptTheIntegrationMethodOnTheHurdleHop) {
   const std::string name = GetParam();
   for (const std::string method : {"lo", "integration"}) {
@@ -115,7 +116,9 @@ TEST_P(PaperManeuver, BaselinesConvergeExceptTheIntegrationMethodOnTheHurdleHop)
       ASSERT_EQ(r.exit_code, 3) << r.output;
       EXPECT_EQ(report["status"], "saturated");
       EXPECT_EQ(report["saturated_control"], "delta_A");
-      EXPECT_NEAR(report["failure_time_s"].get<double>(), 14.5625, 1e-9);
+      EXPECT_NEAR(report["failure_time_s"].get<double>(), 14.4375, 1e-9);
+      EXPECT_NE(report["message"].get<std::string>().find("delta_A rate-saturates"),
+                std::string::npos);
     } else {
       ASSERT_EQ(r.exit_code, 0) << method << ": " << r.output;
       EXPECT_EQ(report["status"], "ok");

@@ -76,8 +76,10 @@ TEST(LoSolver, IntegrationMethodDivergesOnTheHurdleHopAndSaysWhere) {
   EXPECT_GT(f.result.failure_time_s, 5.0);
   EXPECT_LT(f.result.failure_time_s, 21.0);
   EXPECT_NE(f.result.message.find("saturates at t ="), std::string::npos);
-  // The roll rate grows before it fails: peak |p| far above the TSS solution's 2.3 deg/s.
-  EXPECT_GT(f.metrics.peak_rates_deg_s(0), 8.0);
+  // The roll rate grows before it fails: peak |p| twice the TSS solution's 2.3 deg/s. (It
+  // reached 14.9 deg/s before the shipped models had rate limits, which stop the run 0.125 s
+  // earlier, at 14.44 s, on the lateral cyclic's rate.)
+  EXPECT_GT(f.metrics.peak_rates_deg_s(0), 4.6);
 }
 
 // The paper (AH-1G) sees LO leave a 1.4 s roll/yaw oscillation after the hurdle-hop. On the

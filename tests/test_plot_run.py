@@ -26,6 +26,14 @@ def same(xs, ys):
         (math.isnan(x) and math.isnan(y)) or abs(x - y) < 1e-9 for x, y in zip(xs, ys))
 
 
+def span_of(patch):
+    """(start, end) of an axvspan: a Rectangle in newer matplotlib, a Polygon in older."""
+    if hasattr(patch, "get_width"):
+        return patch.get_x(), patch.get_x() + patch.get_width()
+    xs = [p[0] for p in patch.get_xy()]
+    return min(xs), max(xs)
+
+
 class PlotRun(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -51,6 +59,31 @@ class PlotRun(unittest.TestCase):
             self.assertEqual(len(dashed), 1 if slow_column else 0, column)
             if slow_column:
                 self.assertTrue(same(list(dashed[0].get_ydata()), self.tss[slow_column]))
+
+    def test_held_spans_are_shaded_where_the_sat_columns_say(self):
+        hop = os.path.join(HERE, "..", "examples", "saturation", "hurdle_hop_60m_10s.yaml")
+        path = os.path.join(self.dir, "held.csv")
+        subprocess.run([EXE, hop, "-o", path, "--quiet"], check=True)
+        run = plot_run.load_run(path)
+        fig = plot_run.make_figures([run], ["hold"])["controls"]
+        for ax, (column, _, _) in zip(fig.get_axes(), plot_run.CONTROL_PANELS):
+            sat = run[column.replace("_frac", "_sat")]
+            shaded = [p for p in ax.patches]
+            if not any(v >= 0.5 for v in sat):
+                self.assertEqual(shaded, [], column)
+                continue
+            self.assertGreater(len(shaded), 0, column)
+            # Every shaded span covers rows flagged held, and every flagged row is shaded.
+            spans = [span_of(p) for p in shaded]
+            last = run["t"][-1]  # the last row repeats the one before: its span ends there
+            for t, v in zip(run["t"], sat):
+                inside = any(a - 1e-9 <= t < b - 1e-9 or (t == last and abs(b - last) < 1e-9)
+                             for a, b in spans)
+                if v >= 0.5:
+                    self.assertTrue(inside, f"{column} at t = {t}")
+        # The unsaturated hurdle-hop shades nothing.
+        fig = plot_run.make_figures([self.tss], ["tss"])["controls"]
+        self.assertTrue(all(not ax.patches for ax in fig.get_axes()))
 
     def test_state_panels_compare_with_the_commands_and_the_desired_path(self):
         fig = plot_run.make_figures([self.tss], ["tss"])["states"]

@@ -108,6 +108,7 @@ class Generator {
     if (chance(0.15)) e.push_back({"solver", "slow_step", pick({"0.125", "0.25", "0.5", "0.3"})});
     if (chance(0.1)) e.push_back({"solver", "lo_delay", pick({"0.25", "0.5", "0.3", "0"})});
     if (chance(0.1)) e.push_back({"solver", "jacobian_update", pick({"carried", "fresh"})});
+    if (chance(0.3)) e.push_back({"solver", "saturation", pick({"stop", "hold", "hold", "clamp"})});
     return e;
   }
 

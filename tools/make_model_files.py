@@ -19,6 +19,11 @@ ASSUMED_LIMITS_DEG = {  # no source in the source data: a stated assumption, the
     "theta_1c": (-8.0, 8.0),
     "theta_0tr": (-10.0, 25.0),
 }
+# No source gives actuator rates for these helicopters either: each control's full range per
+# second, an order of magnitude of helicopter primary servos and pilot inputs, far above the
+# 0.1-10 deg/s the shipped maneuvers demand (README, actuator limits), so that they bind only
+# where a study makes them tighter (model.control_rate_limits_deg_s in a maneuver).
+ASSUMED_RATE_LIMITS_DEG_S = {n: hi - lo for n, (lo, hi) in ASSUMED_LIMITS_DEG.items()}
 NATIVE = ["theta_0", "theta_1s", "theta_1c", "theta_0tr"]
 
 
@@ -59,6 +64,8 @@ def main():
         out.append("#")
         out.append("# ASSUMPTION (no source): control ranges below are not published with these tables.")
         out.append("#   They are the same assumed blade-pitch ranges for all three helicopters.")
+        out.append("# ASSUMPTION (no source): control rate limits below are each control's full range per")
+        out.append("#   second (order of magnitude of helicopter primary servos; README, actuator limits).")
         if key == "bo105":
             out.append("# trim_controls_deg: Bo-105 flight-test trim (Padfield Ch. 4 figures, digitised in")
             out.append("#   data/sources/helisim-linear-models.yaml), interpolated linearly in speed,")
@@ -76,6 +83,9 @@ def main():
         for n in NATIVE:
             lo, hi = ASSUMED_LIMITS_DEG[n]
             out.append(f"  {n}: [{lo}, {hi}]")
+        out.append("control_rate_limits_deg_s:  # largest |d/dt| per control, ASSUMED (see header)")
+        for n in NATIVE:
+            out.append(f"  {n}: {ASSUMED_RATE_LIMITS_DEG_S[n]}")
         out.append("flight_conditions:")
         for fc in heli["flight_conditions"]:
             kt = fc["speed_kt"]

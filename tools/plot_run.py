@@ -4,7 +4,8 @@
     tools/plot_run.py RUN.csv [OTHER.csv] [-o DIR] [--label NAME ...] [--name STEM]
 
 Writes DIR/STEM_controls.{png,svg} (the four controls as fractions of full range, with the
-slow-timescale values of the cyclic and pedals where the run has them) and
+slow-timescale values of the cyclic and pedals where the run has them, and the spans a
+control was held at a limit shaded, from the delta_X_sat columns of solver.saturation: hold) and
 DIR/STEM_states.{png,svg} (speed, Euler angles against the attitude commands, altitude and
 ground track against the desired path). With two CSVs (say tss and lo) both
 runs are overlaid; the desired path is the first run's. Needs matplotlib (Debian's
@@ -71,18 +72,46 @@ def has_values(run, column):
     return column in run and any(not math.isnan(v) for v in run[column])
 
 
+def saturated_spans(run, column):
+    """(start, end) times where the run held this control at a limit: its `delta_X_sat`
+    column (solver.saturation: hold) is 1 from the row at start to the row before end."""
+    sat = column.replace("_frac", "_sat")
+    if sat not in run:
+        return []
+    spans, start = [], None
+    t = run["t"]
+    for k, flag in enumerate(run[sat]):
+        if flag >= 0.5 and start is None:
+            start = t[k]
+        if flag < 0.5 and start is not None:
+            spans.append((start, t[k]))
+            start = None
+    if start is not None:
+        spans.append((start, t[-1]))
+    return spans
+
+
 def controls_figure(runs, labels):
     fig, axes = plt.subplots(len(CONTROL_PANELS), 1, sharex=True, figsize=(7, 8))
     for ax, (column, slow_column, title) in zip(axes, CONTROL_PANELS):
         for run, label, colour in zip(runs, labels, RUN_COLOURS):
+            for i, (start, end) in enumerate(saturated_spans(run, column)):
+                ax.axvspan(start, end, color=colour, alpha=0.15, linewidth=0,
+                           label=f"{label}, held at a limit" if i == 0 else None)
             ax.plot(run["t"], run[column], color=colour, label=label)
             if slow_column and has_values(run, slow_column):
                 ax.plot(run["t"], run[slow_column], color=colour, linestyle="--", linewidth=0.9,
                         label=f"{label}, slow timescale")
         ax.set_ylabel(title + "\n(fraction)")
         ax.grid(True, alpha=0.3)
-    # The cyclic panel has every kind of line (the collective has no slow-timescale value).
+    # The cyclic panel has every kind of line (the collective has no slow-timescale value);
+    # shaded spans can be on any panel.
     handles, names = axes[1].get_legend_handles_labels()
+    for ax in axes:
+        for h, n in zip(*ax.get_legend_handles_labels()):
+            if n not in names:
+                handles.append(h)
+                names.append(n)
     axes[0].legend(handles, names, fontsize="small", loc="best")
     axes[-1].set_xlabel("t (s)")
     fig.suptitle("Controls, fraction of full range")

@@ -66,6 +66,11 @@ int run_command(int argc, char** argv) {
                          "each slow interval starts from the simulated state");
   auto* nd = app.add_flag("--no-drift-correction", no_drift, "the paper's open-loop scheme");
   d->excludes(nd);
+  std::string saturation;
+  app.add_option("--saturation", saturation,
+                 "stop | hold: a control at its position or rate limit ends the run, or is "
+                 "held there (overrides solver.saturation)")
+      ->check(CLI::IsMember({"stop", "hold"}));
   app.add_option("--report", report_path, "write the JSON report");
   app.add_flag("-q,--quiet", quiet, "print nothing but errors");
   try {
@@ -86,6 +91,8 @@ int run_command(int argc, char** argv) {
   if (method == "integration") m.solver.method = inverse::Method::kIntegration;
   if (lo_solver == "newton") m.solver.lo_solver = inverse::LoOptions::StepSolver::kNewton;
   if (lo_solver == "slsqp") m.solver.lo_solver = inverse::LoOptions::StepSolver::kSlsqp;
+  if (saturation == "stop") m.solver.tss.saturation = inverse::SaturationMode::kStop;
+  if (saturation == "hold") m.solver.tss.saturation = inverse::SaturationMode::kHold;
   if (drift) m.solver.tss.drift_correction = true;
   if (no_drift) m.solver.tss.drift_correction = false;
   if (std::string why;

@@ -27,6 +27,8 @@
 #    rotor speed (the yaw rate does not change it).
 #  - Fuselage moments (moment_scale): see the note at fuselage.
 #  - Control ranges: the same ASSUMED blade-pitch ranges as data/models/bo105.yaml.
+#  - Control rate limits: the same ASSUMED rates as data/models/bo105.yaml (each control's
+#    full range per second).
 name: "MBB Bo-105 (Helisim-level nonlinear)"
 source: "Padfield 2007, App. 4B configuration data (HEROES transcription); see header"
 model: helisim
@@ -39,6 +41,11 @@ control_limits_deg:  # [min, max], ASSUMED (see header)
   theta_1s: [-12.0, 12.0]
   theta_1c: [-8.0, 8.0]
   theta_0tr: [-10.0, 25.0]
+control_rate_limits_deg_s:  # largest |d/dt| per control, ASSUMED (see header)
+  theta_0: 24.0
+  theta_1s: 24.0
+  theta_1c: 16.0
+  theta_0tr: 35.0
 inflow:
   model: quasi_static      # quasi_static | dynamic (Pitt-Peters uniform inflow as a 13th state)
   wake_skew_gradient: true  # Coleman, k_x = tan(chi/2) (HEROES default)

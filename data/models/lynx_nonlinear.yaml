@@ -20,6 +20,8 @@
 #    Bo-105's +0.08116).
 #  - Mass 4314.7 kg as in the configuration source (the linear tables' file has 4313.7 kg).
 #  - Control ranges: the same ASSUMED blade-pitch ranges as data/models/lynx.yaml.
+#  - Control rate limits: the same ASSUMED rates as data/models/bo105.yaml (each control's
+#    full range per second).
 name: "Westland Lynx (Helisim-level nonlinear)"
 source: "Padfield 2007, App. 4B configuration data (HEROES transcription); see header"
 model: helisim
@@ -32,6 +34,11 @@ control_limits_deg:  # [min, max], ASSUMED
   theta_1s: [-12.0, 12.0]
   theta_1c: [-8.0, 8.0]
   theta_0tr: [-10.0, 25.0]
+control_rate_limits_deg_s:  # largest |d/dt| per control, ASSUMED (see header)
+  theta_0: 24.0
+  theta_1s: 24.0
+  theta_1c: 16.0
+  theta_0tr: 35.0
 inflow:
   model: quasi_static
   wake_skew_gradient: true

@@ -12,6 +12,8 @@
 #
 # ASSUMPTION (no source): control ranges below are not published with these tables.
 #   They are the same assumed blade-pitch ranges for all three helicopters.
+# ASSUMPTION (no source): control rate limits below are each control's full range per
+#   second (order of magnitude of helicopter primary servos; README, actuator limits).
 # ASSUMPTION (no source): absolute trim controls of this helicopter are not in the source
 #   data; trim_controls_deg reuse the Bo-105 flight-test trim at the same speed as a
 #   stand-in. They only set where the assumed ranges sit; the linear model uses deviations.
@@ -25,6 +27,11 @@ control_limits_deg:  # [min, max], ASSUMED (see header)
   theta_1s: [-12.0, 12.0]
   theta_1c: [-8.0, 8.0]
   theta_0tr: [-10.0, 25.0]
+control_rate_limits_deg_s:  # largest |d/dt| per control, ASSUMED (see header)
+  theta_0: 24.0
+  theta_1s: 24.0
+  theta_1c: 16.0
+  theta_0tr: 35.0
 flight_conditions:
   - speed_kt: 0
     trim_controls_deg: {theta_0: 14.2627, theta_1s: 2.0870, theta_1c: 0.7190, theta_0tr: 11.5703}

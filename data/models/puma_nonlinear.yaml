@@ -25,6 +25,8 @@
 #    tail rotor's, mirrored to -25..10 deg: with the clockwise rotor the hover trim needs
 #    theta_0tr = -9.9 deg, at the edge of the linear file's -10..25 (whose absolute trim is the
 #    Bo-105's stand-in).
+#  - Control rate limits: the same ASSUMED rates as data/models/bo105.yaml (each control's
+#    full range per second).
 name: "SA330 Puma (Helisim-level nonlinear)"
 source: "Padfield 2007, App. 4B configuration data (HEROES transcription); see header"
 model: helisim
@@ -37,6 +39,11 @@ control_limits_deg:  # [min, max], ASSUMED
   theta_1s: [-12.0, 12.0]
   theta_1c: [-8.0, 8.0]
   theta_0tr: [-25.0, 10.0]   # the mirror image of the others' assumed -10..25 (see header)
+control_rate_limits_deg_s:  # largest |d/dt| per control, ASSUMED (see header)
+  theta_0: 24.0
+  theta_1s: 24.0
+  theta_1c: 16.0
+  theta_0tr: 35.0
 inflow:
   model: quasi_static
   wake_skew_gradient: true

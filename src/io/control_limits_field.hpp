@@ -1,6 +1,9 @@
 #pragma once
-// The control_limits_deg section shared by the linear and the nonlinear model files.
+// The control_limits_deg and control_rate_limits_deg_s sections shared by the linear and the
+// nonlinear model files.
 #include <yaml-cpp/yaml.h>
+
+#include <cmath>
 
 #include "tss/core/units.hpp"
 #include "tss/model/control_limits.hpp"
@@ -28,6 +31,34 @@ inline model::ControlLimits control_limits(const detail::FieldReader& r, const Y
                         range[1].Scalar() + ")");
     }
   }
+  return limits;
+}
+
+// The optional control_rate_limits_deg_s section: the largest |d/dt| of each control (deg/s);
+// a control it leaves out has no rate limit.
+inline void control_rate_limits(const detail::FieldReader& r, const YAML::Node& node,
+                                model::ControlLimits& limits, const std::string& prefix = "") {
+  const std::string field = prefix + "control_rate_limits_deg_s";
+  if (!node.IsMap()) r.fail(node, field + ": expected a mapping");
+  r.reject_unknown_keys(node, {"theta_0", "theta_1s", "theta_1c", "theta_0tr"}, field);
+  for (int role = 0; role < core::kControlSize; ++role) {
+    const char* name = kNativeControlNameOfRole[role];
+    if (!node[name]) continue;
+    const std::string key = field + "." + name;
+    const double rate = r.number(node[name], key);
+    if (!(rate > 0.0) || !std::isfinite(rate))
+      r.fail(node[name], key + ": must be positive and finite, got " + node[name].Scalar());
+    limits.rate_per_s(role) = core::deg_to_rad(rate);
+  }
+}
+
+// control_limits_deg and, when the file has it, control_rate_limits_deg_s of a model file.
+inline model::ControlLimits model_control_limits(const detail::FieldReader& r,
+                                                 const YAML::Node& root) {
+  model::ControlLimits limits =
+      control_limits(r, r.require(root, "control_limits_deg", "control_limits_deg"));
+  if (root["control_rate_limits_deg_s"])
+    control_rate_limits(r, root["control_rate_limits_deg_s"], limits);
   return limits;
 }
 

@@ -90,11 +90,11 @@ void read_surface(const SectionReader& s, model::helisim::SurfaceData& surface) 
 HelisimFile parse_document(const std::string& yaml_text, const std::string& file_label) {
   const detail::FieldReader r{file_label};
   const YAML::Node root = detail::load_document(yaml_text, file_label);
-  r.reject_unknown_keys(
-      root,
-      {"name", "source", "model", "gravity_mps2", "air_density_kgpm3", "mass_kg", "inertia_kgm2",
-       "control_limits_deg", "inflow", "main_rotor", "tail_rotor", "fuselage", "tailplane", "fin"},
-      "");
+  r.reject_unknown_keys(root,
+                        {"name", "source", "model", "gravity_mps2", "air_density_kgpm3", "mass_kg",
+                         "inertia_kgm2", "control_limits_deg", "control_rate_limits_deg_s",
+                         "inflow", "main_rotor", "tail_rotor", "fuselage", "tailplane", "fin"},
+                        "");
   const YAML::Node kind = r.require(root, "model", "model");
   if (kind.Scalar() != "helisim")
     r.fail(kind, "model: expected 'helisim', got '" + kind.Scalar() + "'");
@@ -115,7 +115,7 @@ HelisimFile parse_document(const std::string& yaml_text, const std::string& file
   c.mass.Izz_kgm2 = inertia.positive("Izz");
   c.mass.Ixz_kgm2 = inertia.number("Ixz");
   if (!c.mass.is_valid()) r.fail(inertia.node, "inertia_kgm2: Ixx * Izz must exceed Ixz^2");
-  c.limits = detail::control_limits(r, r.require(root, "control_limits_deg", "control_limits_deg"));
+  c.limits = detail::model_control_limits(r, root);
 
   if (root["inflow"]) {
     const SectionReader in =

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "control_limits_field.hpp"
 #include "text_file.hpp"
 #include "trajectory_table.hpp"
 #include "tss/core/units.hpp"
@@ -287,7 +288,8 @@ DesiredTrajectoryPtr builtin_trajectory(const Context& c, const YAML::Node& tr,
 }
 
 void parse_model_section(const Context& c, const YAML::Node& node, Maneuver& m) {
-  c.r.reject_unknown_keys(node, {"builtin", "file", "trim_speed", "interpolate"}, "model");
+  c.r.reject_unknown_keys(
+      node, {"builtin", "file", "trim_speed", "interpolate", "control_rate_limits_deg_s"}, "model");
   if (node["builtin"] && node["file"]) c.r.fail(node, "model: give builtin or file, not both");
   try {
     if (node["file"]) {
@@ -315,6 +317,11 @@ void parse_model_section(const Context& c, const YAML::Node& node, Maneuver& m) 
     // A problem inside the model file: keep its own location, say where it was referenced.
     throw InputError(e.file(), e.line(), e.message() + " (model of " + c.r.file + ")");
   }
+  if (node["control_rate_limits_deg_s"]) {  // the maneuver's own actuators: overrides the file's
+    model::ControlLimits& limits =
+        m.nonlinear ? m.nonlinear->configuration.limits : m.helicopter.limits;
+    detail::control_rate_limits(c.r, node["control_rate_limits_deg_s"], limits, "model.");
+  }
   if (node["trim_speed"]) {
     m.trim_speed_mps = c.r.number(node["trim_speed"], "model.trim_speed");
     if (m.trim_speed_mps < 0.0)
@@ -331,7 +338,8 @@ void parse_solver_section(const Context& c, const YAML::Node& s, Maneuver& m) {
       {"method", "slow_step", "fast_intervals", "integration_step", "lo_delay", "drift_correction",
        "drift_bandwidth", "predictor", "neglect_fast_control_forces", "attitude_filter_frequency",
        "attitude_filter_damping", "attitude_filter_lead", "fast_rate_time", "integrator",
-       "jacobian_update", "lo_solver"},
+       "jacobian_update", "lo_solver", "saturation", "saturation_extra_weight",
+       "saturation_attitude_rate"},
       "solver");
   auto& o = m.solver.tss;
   m.solver.method =
@@ -377,6 +385,16 @@ void parse_solver_section(const Context& c, const YAML::Node& s, Maneuver& m) {
                               {{"newton", inverse::LoOptions::StepSolver::kNewton},
                                {"slsqp", inverse::LoOptions::StepSolver::kSlsqp}},
                               m.solver.lo_solver);
+  o.saturation =
+      choice(c, s, "saturation", "solver.saturation",
+             {{"stop", inverse::SaturationMode::kStop}, {"hold", inverse::SaturationMode::kHold}},
+             o.saturation);
+  o.saturation_extra_weight_m_per_rad =
+      optional_positive(c, s, "saturation_extra_weight", "solver.saturation_extra_weight",
+                        o.saturation_extra_weight_m_per_rad);
+  o.saturation_attitude_rate_rad_s = core::deg_to_rad(
+      optional_positive(c, s, "saturation_attitude_rate", "solver.saturation_attitude_rate",
+                        core::rad_to_deg(o.saturation_attitude_rate_rad_s)));
   o.predictor = choice(
       c, s, "predictor", "solver.predictor",
       {{"helix", inverse::SlowPredictor::kCubicHelix}, {"rk4", inverse::SlowPredictor::kRk4}},

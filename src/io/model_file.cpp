@@ -42,7 +42,7 @@ model::Helicopter parse_model_document(const std::string& yaml_text,
   const YAML::Node root = detail::load_document(yaml_text, file_label);
   r.reject_unknown_keys(root,
                         {"name", "source", "gravity_mps2", "mass_kg", "inertia_kgm2",
-                         "control_limits_deg", "flight_conditions"},
+                         "control_limits_deg", "control_rate_limits_deg_s", "flight_conditions"},
                         "");
 
   model::Helicopter heli;
@@ -62,8 +62,7 @@ model::Helicopter parse_model_document(const std::string& yaml_text,
   heli.mass.Ixz_kgm2 = r.number(r.require(inertia, "Ixz", "inertia_kgm2.Ixz"), "inertia_kgm2.Ixz");
   if (!heli.mass.is_valid()) r.fail(inertia, "inertia_kgm2: Ixx * Izz must exceed Ixz^2");
 
-  heli.limits =
-      detail::control_limits(r, r.require(root, "control_limits_deg", "control_limits_deg"));
+  heli.limits = detail::model_control_limits(r, root);
 
   const YAML::Node conditions = r.require(root, "flight_conditions", "flight_conditions");
   if (!conditions.IsSequence() || conditions.size() == 0) {

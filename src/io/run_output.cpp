@@ -20,6 +20,20 @@ std::ofstream open_for_writing(const std::string& path) {
   return out;
 }
 
+// Whether the flown control `role` is held at one of its limits at time t (hold mode).
+bool held_at(const inverse::InverseResult& r, int role, double t) {
+  for (const auto& s : r.saturations) {
+    if (s.control == role && inverse::holds_flown_control(s.problem) && t >= s.start_s - 1e-9 &&
+        t < s.end_s - 1e-9)
+      return true;
+  }
+  return false;
+}
+
+nlohmann::json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
 }  // namespace
 
 // One CSV row: values in column order, each with the digits its column needs.
@@ -46,7 +60,8 @@ void write_csv(const std::string& path, const RunDescription& run) {
          "p_deg_s,q_deg_s,r_deg_s,delta_A,delta_B,delta_C,delta_P,"
          "delta_A_frac,delta_B_frac,delta_C_frac,delta_P_frac,"
          "phi_cmd_deg,theta_cmd_deg,psi_cmd_deg,delta_A_bar,delta_B_bar,delta_P_bar,"
-         "position_error_m,delta_A_bar_frac,delta_B_bar_frac,delta_P_bar_frac";
+         "position_error_m,delta_A_bar_frac,delta_B_bar_frac,delta_P_bar_frac,"
+         "delta_A_sat,delta_B_sat,delta_C_sat,delta_P_sat";
   // A model's internal states (none for the linear-aero models) are appended after the
   // contract's columns, so files of 12-state models keep the original layout.
   for (int i = 0; i < r.flown.internal_size; ++i) out << ",x_internal_" << i;
@@ -79,6 +94,9 @@ void write_csv(const std::string& path, const RunDescription& run) {
     row.add(lim.fraction(kDeltaA, bar(0)))
         .add(lim.fraction(kDeltaB, bar(1)))
         .add(lim.fraction(kDeltaP, bar(2)));
+    // Held at a limit over the control step this row's control is applied on.
+    const double t_applied = k + 1 < r.flown.time_s.size() || k == 0 ? t : r.flown.time_s[k - 1];
+    for (int c = 0; c < kControlSize; ++c) row.add(held_at(r, c, t_applied) ? 1.0 : 0.0, 0);
     for (int i = 0; i < r.flown.internal_size; ++i) row.add(r.flown.internal(k, i), 9);
     out << row.text() << '\n';
   }
@@ -111,7 +129,25 @@ void write_report(const std::string& path, const RunDescription& run) {
   j["peak_rates_deg_s"] = {m.peak_rates_deg_s(0), m.peak_rates_deg_s(1), m.peak_rates_deg_s(2)};
   j["final_rates_deg_s"] = {m.final_rates_deg_s(0), m.final_rates_deg_s(1), m.final_rates_deg_s(2)};
   j["control_sign_changes_per_s"] = m.sign_changes_per_s;
-  j["saturated"] = r.failed_control >= 0 || !m.within_limits;
+  j["saturation_mode"] = inverse::to_string(r.saturation_mode);
+  j["saturated"] = r.failed_control >= 0 || !m.within_limits || !r.saturations.empty();
+  nlohmann::json intervals = nlohmann::json::array();
+  for (const auto& sat : r.saturations) {
+    intervals.push_back({{"control", std::string(core::kControlNames[sat.control])},
+                         {"limit", inverse::to_string(sat.kind)},
+                         {"problem", inverse::to_string(sat.problem)},
+                         {"start_s", sat.start_s},
+                         {"end_s", sat.end_s},
+                         {"max_excess", number_or_null(sat.max_excess)},
+                         {"max_excess_unit", sat.kind == inverse::LimitKind::kPosition
+                                                 ? "native unit (rad)"
+                                                 : "native unit per s (rad/s)"},
+                         {"max_position_error_during_m", sat.max_error_during_m},
+                         {"max_position_error_after_m", sat.max_error_after_m}});
+  }
+  j["saturation_intervals"] = intervals;
+  j["held_slow_intervals"] = r.held_slow_intervals;
+  j["recovery_time_s"] = number_or_null(m.recovery_time_s);
   j["saturated_control"] = r.failed_control >= 0
                                ? nlohmann::json(std::string(core::kControlNames[r.failed_control]))
                                : nlohmann::json(nullptr);

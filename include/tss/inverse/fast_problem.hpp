@@ -5,13 +5,18 @@
 // forward-difference Jacobian from short RK4 integrations of the model (step delta_eta),
 // warm-started from the previous sub-interval; by default the Jacobian is carried over from
 // the previous sub-interval and recomputed when a step stalls. The model's internal states
-// ride along in the integrations. Fixed-size types only: no heap allocation.
+// ride along in the integrations. With solver.saturation: hold, a solution outside the
+// box of the step (position limits and rate limits around the previous controls) is replaced
+// by the box-constrained least-squares solution (numerics/box_least_squares.hpp). Fixed-size
+// types only: no heap allocation.
+#include <array>
 #include <vector>
 
 #include "tss/core/solver_status.hpp"
 #include "tss/inverse/command_spline.hpp"
 #include "tss/inverse/options.hpp"
 #include "tss/model/model_concept.hpp"
+#include "tss/numerics/box_least_squares.hpp"
 #include "tss/numerics/newton.hpp"
 #include "tss/sim/counted_dynamics.hpp"
 #include "tss/sim/rk4.hpp"
@@ -26,7 +31,26 @@ struct FastResult {
   int iterations = 0;
   double residual_rad = 0.0;
   int violated_control = -1;  // role index when saturated
+  // The unconstrained (Newton) solution's first limit violation; control -1: none, or Newton
+  // did not converge (then the demand is unknown).
+  LimitViolation violation;
+  // Newton's solution before any hold, and whether it converged (the demand of a hold).
+  core::Vector3<double> unconstrained = core::Vector3<double>::Zero();
+  bool unconstrained_converged = false;
+  // hold: the fast controls (delta_A, delta_B, delta_P) held on a bound of the box, and which
+  // limit that bound is.
+  numerics::BoundSet<3> held{numerics::Bound::kFree, numerics::Bound::kFree,
+                             numerics::Bound::kFree};
+  std::array<LimitKind, 3> held_kind{};
+  bool any_held() const {
+    for (auto b : held)
+      if (b != numerics::Bound::kFree) return true;
+    return false;
+  }
 };
+
+// Roles of the fast controls, in the order of u_F = (delta_A, delta_B, delta_P).
+inline constexpr int kFastRoles[3] = {core::kDeltaA, core::kDeltaB, core::kDeltaP};
 
 template <model::RotorcraftModel Model>
 class FastProblem {
@@ -66,6 +90,8 @@ class FastProblem {
     return x;
   }
 
+  // fast_guess: the previous sub-interval's fast controls, which the rate limits are
+  // measured from.
   Result solve(const State& x0, double t0, const CommandSpline& commands,
                const core::Vector3<double>& target_attitude,
                const core::Vector3<double>& target_rate, const core::Vector3<double>& fast_guess) {
@@ -80,30 +106,75 @@ class FastProblem {
         has_previous_ ? core::Vector3<double>(2.0 * fast_guess - previous_) : fast_guess;
     previous_ = fast_guess;
     has_previous_ = true;
-    const auto outcome = numerics::solve_newton<3>(
-        [&](const core::Vector3<double>& u, bool probe) {
-          const State x = integrate(x0, t0, commands, u, !probe);
-          if (!probe) x_end = x;
-          return residual(x, target_attitude, target_rate);
-        },
-        start, settings, jacobian_);
+    auto residual_of = [&](const core::Vector3<double>& u, bool probe) {
+      const State x = integrate(x0, t0, commands, u, !probe);
+      if (!probe) x_end = x;
+      return residual(x, target_attitude, target_rate);
+    };
+    const auto outcome = numerics::solve_newton<3>(residual_of, start, settings, jacobian_);
     const core::Vector3<double>& u = outcome.x;
+    result.unconstrained = u;
+    result.unconstrained_converged = outcome.status == core::SolverStatus::kConverged;
     result.status = outcome.status;
     result.iterations = outcome.iterations;
     result.fast_controls = u;
     result.end_state = x_end;
     result.residual_rad = outcome.residual.template lpNorm<Eigen::Infinity>();
-    core::Control full;
-    full << u(0), u(1), commands.value(t0)(0), u(2);
-    result.violated_control = f_.model().limits().first_violation(full, model::kLimitTolerance);
-    if (result.violated_control == core::kDeltaC) result.violated_control = -1;  // slow side's job
-    if (result.status == core::SolverStatus::kConverged && result.violated_control >= 0) {
+    const auto& limits = f_.model().limits();
+    const core::Control previous = full_control(fast_guess, commands.value(t0)(0));
+    const double h = options_.fast_step_s();
+    constexpr std::array<bool, core::kControlSize> kFastMask{true, true, false, true};
+    // Looked at even when Newton did not converge: the message then names the control its
+    // last iterate left the range of.
+    result.violation = first_limit_violation(limits, previous, h,
+                                             full_control(u, previous(core::kDeltaC)), kFastMask);
+    result.violated_control = result.violation.control;
+    if (result.status == core::SolverStatus::kConverged && result.violated_control >= 0)
       result.status = core::SolverStatus::kSaturated;
+    if (result.status != core::SolverStatus::kSaturated) result.violation = {};
+    const bool unconstrained_ok = result.status == core::SolverStatus::kConverged;
+    if (unconstrained_ok || options_.saturation == SaturationMode::kStop) return result;
+
+    // hold: the best fast controls inside the box of this step.
+    const ControlBox box = step_box(limits, previous, h);
+    core::Vector3<double> lo, hi;
+    for (int k = 0; k < 3; ++k) {
+      lo(k) = box.lo(kFastRoles[k]);
+      hi(k) = box.hi(kFastRoles[k]);
     }
+    numerics::BoxGaussNewtonSettings box_settings;
+    box_settings.tolerance = options_.attitude_tolerance_rad;
+    const core::Vector3<double> box_start = u.allFinite() ? u : fast_guess;
+    const auto held =
+        numerics::solve_box_gauss_newton<3, 3>(residual_of, box_start, lo, hi, box_settings);
+    result.iterations += held.iterations;
+    result.fast_controls = held.x;
+    result.end_state = x_end;
+    result.residual_rad = held.residual.template lpNorm<Eigen::Infinity>();
+    result.held = held.bounds;
+    for (int k = 0; k < 3; ++k) {
+      const int role = kFastRoles[k];
+      const double bound = held.bounds[k] == numerics::Bound::kUpper ? hi(k) : lo(k);
+      const bool at_position =
+          bound ==
+          (held.bounds[k] == numerics::Bound::kUpper ? limits.max(role) : limits.min(role));
+      result.held_kind[k] = at_position ? LimitKind::kPosition : LimitKind::kRate;
+    }
+    // Whatever finite point the box solve ends at is the best this sub-interval can do inside
+    // the limits (a run in hold mode goes to the end); only a non-finite one fails.
+    result.status = held.finite && held.x.allFinite() ? core::SolverStatus::kConverged
+                                                      : core::SolverStatus::kNonFinite;
+    result.violated_control = -1;
     return result;
   }
 
  private:
+  static core::Control full_control(const core::Vector3<double>& fast, double collective) {
+    core::Control u;
+    u << fast(0), fast(1), collective, fast(2);
+    return u;
+  }
+
   core::Vector3<double> residual(const State& x, const core::Vector3<double>& attitude,
                                  const core::Vector3<double>& rate) const {
     const core::Vector3<double> euler = core::euler(x);

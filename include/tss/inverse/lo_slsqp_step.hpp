@@ -14,6 +14,7 @@
 #include "tss/inverse/options.hpp"
 #include "tss/model/model_concept.hpp"
 #include "tss/model/rigid_body.hpp"
+#include "tss/numerics/box_least_squares.hpp"
 #include "tss/numerics/slsqp.hpp"
 #include "tss/sim/counted_dynamics.hpp"
 #include "tss/sim/rk4.hpp"
@@ -48,8 +49,9 @@ class LoSlsqpStep : private numerics::SlsqpProblem {
     core::SolverStatus status = core::SolverStatus::kMaxIterations;
     core::Control u = core::Control::Zero();
     OutputError residual = OutputError::Zero();
-    int evaluations = 0;     // objective evaluations (each with a gradient: 5 integrations)
-    int bound_control = -1;  // a control on its bound when the step does not converge
+    int evaluations = 0;             // objective evaluations (each with a gradient: 5 integrations)
+    int bound_control = -1;          // a control on its bound when the step does not converge
+    numerics::BoundSet<4> bounds{};  // the controls on a bound of the step's box
   };
 
   LoSlsqpStep(sim::CountedDynamics<Model>& dynamics, const LoOptions& options,
@@ -65,13 +67,19 @@ class LoSlsqpStep : private numerics::SlsqpProblem {
   LoSlsqpStep(const LoSlsqpStep&) = delete;
   LoSlsqpStep& operator=(const LoSlsqpStep&) = delete;
 
+  // Within the control limits, or within `lo`..`hi` (the box of a step with rate limits).
   Outcome solve(const State& x, const core::Vector3<double>& R_des, const core::Control& start) {
+    const auto& lim = f_.model().limits();
+    return solve(x, R_des, start, lim.min, lim.max);
+  }
+  Outcome solve(const State& x, const core::Vector3<double>& R_des, const core::Control& start,
+                const core::Control& lo, const core::Control& hi) {
     x_ = &x;
     R_des_ = R_des;
     evaluations_ = 0;
     found_ = false;
-    const auto& lim = f_.model().limits();
-    core::Control u = start.cwiseMax(lim.min).cwiseMin(lim.max);  // SLSQP starts inside
+    slsqp_.set_bounds(lo.data(), hi.data());
+    core::Control u = start.cwiseMax(lo).cwiseMin(hi);  // SLSQP starts inside
     const numerics::SlsqpOutcome stop = slsqp_.minimize(u.data());
     Outcome out;
     out.evaluations = evaluations_;
@@ -83,10 +91,11 @@ class LoSlsqpStep : private numerics::SlsqpProblem {
       out.status = stop.stop == numerics::SlsqpStop::kFailure ? core::SolverStatus::kSingular
                                                               : core::SolverStatus::kMaxIterations;
       for (int i = 0; i < core::kControlSize && out.bound_control < 0; ++i) {
-        if (out.u(i) <= lim.min(i) + 1e-9 || out.u(i) >= lim.max(i) - 1e-9) out.bound_control = i;
+        if (out.u(i) <= lo(i) + 1e-9 || out.u(i) >= hi(i) - 1e-9) out.bound_control = i;
       }
       if (out.bound_control >= 0) out.status = core::SolverStatus::kSaturated;
     }
+    out.bounds = numerics::bounds_at<4>(out.u, lo, hi);
     return out;
   }
 

@@ -8,9 +8,12 @@
 // Each step is a square 4x4 system solved by the shared Newton solver (numerics/newton.hpp),
 // or, as the paper's LO was, minimised by SLSQP (inverse/lo_slsqp_step.hpp),
 // with the same forward differences, Jacobian reuse, tolerances and RK4 as the two-timescale
-// method; a step whose solution leaves the control limits is reported as saturation, not
-// clamped.
+// method. A step whose solution leaves the control limits (position, or rate from the
+// previous step) is reported as saturation (solver.saturation: stop) or replaced by the best
+// controls inside the step's box (hold: box-constrained Gauss-Newton, or SLSQP's bounds).
+#include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -20,6 +23,7 @@
 #include "tss/inverse/verification.hpp"
 #include "tss/model/model_concept.hpp"
 #include "tss/model/rigid_body.hpp"
+#include "tss/numerics/box_least_squares.hpp"
 #include "tss/numerics/newton.hpp"
 #include "tss/sim/counted_dynamics.hpp"
 #include "tss/sim/rk4.hpp"
@@ -37,7 +41,13 @@ class LoSolver {
     int iterations = 0;
     const char* counted = "";  // what `iterations` counts
     int violated = -1;         // a control outside (Newton) or on (SLSQP) its limits
+    LimitViolation violation;  // what `violated` needed, where known
+    // hold: the controls on a bound of the step's box, and the unconstrained answer.
+    numerics::BoundSet<4> bounds{};
+    core::Control unconstrained = core::Control::Constant(NAN);
+    bool unconstrained_converged = false;
   };
+  static constexpr std::array<bool, core::kControlSize> kAllControls{true, true, true, true};
 
  public:
   LoSolver(const Model& model, const trajectory::DesiredTrajectory& desired,
@@ -85,38 +95,78 @@ class LoSolver {
     // 0.95), so each of its steps starts afresh from the last controls.
     const bool carry_over = options_.delay_s > options_.step_s * (1.0 + 1e-9);
     const bool newton = options_.step_solver == LoOptions::StepSolver::kNewton;
+    const bool hold = options_.saturation == SaturationMode::kHold;
     std::optional<LoSlsqpStep<Model>> slsqp;  // its optimizer only when it is used
     if (!newton) slsqp.emplace(f, options_, constraint_);
     for (int k = 0; k < steps; ++k) {
       const double t = k * options_.step_s;
       const auto des = desired_.at(t + options_.delay_s);
       StepOutcome step;
+      const ControlBox box = step_box(model_.limits(), u, options_.step_s);
+      auto output_error = [&](const core::Control& uk, bool) {
+        return look_ahead_output_error(sim::rk4_steps(f, x, uk, h, look_ahead), des.position,
+                                       constraint_);
+      };
       if (newton) {
         // Linear extrapolation from the two previous steps starts Newton closer (as in the
         // fast problem).
         const core::Control start = carry_over && k > 0 ? core::Control(2.0 * u - u_before) : u;
         numerics::NewtonJacobian<4> this_step_only;
-        const auto outcome = numerics::solve_newton<4>(
-            [&](const core::Control& uk, bool) {
-              return look_ahead_output_error(sim::rk4_steps(f, x, uk, h, look_ahead), des.position,
-                                             constraint_);
-            },
-            start, settings, carry_over ? jacobian : this_step_only);
+        const auto outcome = numerics::solve_newton<4>(output_error, start, settings,
+                                                       carry_over ? jacobian : this_step_only);
         result.stats.newton_iterations += outcome.iterations;
-        step = {outcome.status,
-                outcome.x,
-                outcome.residual,
-                outcome.iterations,
-                "Newton iterations",
-                model_.limits().first_violation(outcome.x, model::kLimitTolerance)};
+        const LimitViolation v =
+            first_limit_violation(model_.limits(), u, options_.step_s, outcome.x, kAllControls);
+        step.status = outcome.status;
+        step.u = outcome.x;
+        step.residual = outcome.residual;
+        step.iterations = outcome.iterations;
+        step.counted = "Newton iterations";
+        step.violated = v.control;
+        step.violation = v;
         if (step.status == core::SolverStatus::kConverged && step.violated >= 0)
           step.status = core::SolverStatus::kSaturated;
+        if (step.status != core::SolverStatus::kConverged && hold) {
+          // The best controls inside the step's box, from Newton's answer where it has one.
+          numerics::BoxGaussNewtonSettings box_settings;
+          box_settings.tolerance = options_.position_tolerance_m;
+          const auto held = numerics::solve_box_gauss_newton<4, 4>(
+              output_error, outcome.x.allFinite() ? outcome.x : u, box.lo, box.hi, box_settings);
+          result.stats.newton_iterations += held.iterations;
+          step.bounds = held.bounds;
+          step.unconstrained = outcome.x;
+          step.unconstrained_converged = outcome.status == core::SolverStatus::kConverged;
+          step.u = held.x;
+          step.residual = held.residual;
+          // As in the fast problem: any finite point of the box is this step's best.
+          step.status = held.finite && held.x.allFinite() ? core::SolverStatus::kConverged
+                                                          : core::SolverStatus::kNonFinite;
+        }
       } else {
-        const auto outcome = slsqp->solve(x, des.position, u);  // warm start: the last controls
+        // Warm start: the last controls. Stop mode: within the position limits as published
+        // (a rate beyond its limit is then a saturation); hold: within the step's box.
+        const auto outcome = hold ? slsqp->solve(x, des.position, u, box.lo, box.hi)
+                                  : slsqp->solve(x, des.position, u);
         result.stats.slow_evaluations += outcome.evaluations;
-        step = {outcome.status,      outcome.u,           outcome.residual,
-                outcome.evaluations, "SLSQP evaluations", outcome.bound_control};
+        step.status = outcome.status;
+        step.u = outcome.u;
+        step.residual = outcome.residual;
+        step.iterations = outcome.evaluations;
+        step.counted = "SLSQP evaluations";
+        step.violated = outcome.bound_control;
+        const LimitViolation v =
+            first_limit_violation(model_.limits(), u, options_.step_s, outcome.u, kAllControls);
+        if (step.status == core::SolverStatus::kConverged && v.control >= 0) {
+          step.status = core::SolverStatus::kSaturated;
+          step.violated = v.control;
+          step.violation = v;
+        }
+        if (hold && step.u.allFinite() && step.status != core::SolverStatus::kConverged) {
+          step.status = core::SolverStatus::kConverged;  // SLSQP's point inside the box
+          step.bounds = outcome.bounds;
+        }
       }
+      if (step.status == core::SolverStatus::kConverged) record_step_hold(step, u, t, box);
       if (step.status != core::SolverStatus::kConverged) {
         result.status = step.status;
         result.failure_time_s = t;
@@ -124,8 +174,10 @@ class LoSolver {
         if (result.status == core::SolverStatus::kSaturated) {
           const int c = step.violated;
           result.failed_control = c;
-          result.message =
-              saturation_message(t, c, step.u(c), model_.limits().min(c), model_.limits().max(c));
+          const LimitViolation v = step.violation.control >= 0
+                                       ? step.violation
+                                       : LimitViolation{c, LimitKind::kPosition, 0.0};
+          result.message = limit_message(t, v, step.u(c), model_.limits());
         } else {
           result.message = "no convergence at t = " + std::to_string(t) + " s: output residual " +
                            std::to_string(step.residual.template lpNorm<Eigen::Infinity>()) +
@@ -143,17 +195,40 @@ class LoSolver {
     }
     result.stats.slow.cpu_seconds = phase_seconds_now() - c0;
     result.stats.slow.rhs_evaluations = f.evaluations();
+    result.saturation_mode = options_.saturation;
+    result.saturations = std::move(saturations_.intervals());
+    saturations_ = SaturationLog();
     inverse::verify(model_, x0, options_.integration_step_s, options_.verification_integrator,
                     result);
     return result;
   }
 
  private:
+  // The controls a held step kept on a bound of its box, over [t, t + delta_t].
+  void record_step_hold(const StepOutcome& step, const core::Control& previous, double t,
+                        const ControlBox& box) {
+    const auto& lim = model_.limits();
+    for (int c = 0; c < core::kControlSize; ++c) {
+      if (step.bounds[c] == numerics::Bound::kFree) continue;
+      const bool upper = step.bounds[c] == numerics::Bound::kUpper;
+      const LimitKind kind = (upper ? box.hi(c) == lim.max(c) : box.lo(c) == lim.min(c))
+                                 ? LimitKind::kPosition
+                                 : LimitKind::kRate;
+      const double excess =
+          step.unconstrained_converged
+              ? demand_beyond(lim, c, kind, previous(c), step.unconstrained(c), options_.step_s)
+              : std::numeric_limits<double>::quiet_NaN();
+      saturations_.record(c, kind, HoldingProblem::kStep, t, t + options_.step_s, excess);
+    }
+  }
+
   const Model& model_;
+
   const trajectory::DesiredTrajectory& desired_;
   Constraint constraint_;
   LoOptions options_;
   ProgressCallback progress_;
+  SaturationLog saturations_;
 };
 
 }  // namespace tss::inverse

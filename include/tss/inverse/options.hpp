@@ -5,6 +5,7 @@
 #include <string>
 
 #include "tss/core/extra_condition.hpp"
+#include "tss/inverse/saturation.hpp"
 #include "tss/numerics/newton.hpp"
 #include "tss/sim/forward_simulation.hpp"
 
@@ -59,6 +60,18 @@ struct TssOptions {
   // flight of that sub-interval; keep it instead of flying it again (bit-identical, one
   // forward simulation cheaper). false: fly the verification independently afterwards.
   bool reuse_fast_flight = true;
+  // What a control at its position or rate limit does (inverse/saturation.hpp).
+  SaturationMode saturation = SaturationMode::kStop;
+  // hold: the slow problem of an interval whose conditions cannot be met inside the limits
+  // minimises |R(t1) - R_target|^2 + (w * extra-condition error)^2, w in m per rad: 10 makes
+  // 1 deg of sideslip or heading weigh as 0.17 m of position.
+  double saturation_extra_weight_m_per_rad = 10.0;
+  // hold: how fast the slow problem may move the roll and pitch commands from the previous
+  // interval's (rad/s); a solution that moves them faster is held to it (heading too, in a
+  // held interval). 30 deg/s: above the 19 deg/s the shipped slalom asks for (so no shipped
+  // result changes), inside what full cyclic gives (faster lets the hold chase its target with
+  // attitudes the fast problem cannot follow: README, actuator limits).
+  double saturation_attitude_rate_rad_s = 30.0 * M_PI / 180.0;
 
   double fast_step_s() const { return slow_step_s / fast_intervals; }
   // Whether the verifying flight is the fast problem's (see reuse_fast_flight).
@@ -107,6 +120,10 @@ struct TssOptions {
     if (!positive(max_heading_change_rad)) return fail("max_heading_change_rad must be positive");
     if (max_slow_iterations < 1) return fail("max_slow_iterations must be at least 1");
     if (max_newton_iterations < 1) return fail("max_newton_iterations must be at least 1");
+    if (!positive(saturation_extra_weight_m_per_rad))
+      return fail("saturation_extra_weight_m_per_rad must be positive and finite");
+    if (!positive(saturation_attitude_rate_rad_s))
+      return fail("saturation_attitude_rate_rad_s must be positive and finite");
     return true;
   }
 };
@@ -126,6 +143,7 @@ struct LoOptions {
   // differences at every Newton iterate. The integration method always uses a per-step one.
   numerics::JacobianUpdate jacobian_update = numerics::JacobianUpdate::kCarried;
   sim::Integrator verification_integrator = sim::Integrator::kRk4;
+  SaturationMode saturation = SaturationMode::kStop;  // as TssOptions::saturation
 
   // Field names in the messages are this struct's.
   bool is_valid(std::string* why) const {

@@ -11,6 +11,7 @@
 
 #include "tss/core/solver_status.hpp"
 #include "tss/inverse/command_spline.hpp"
+#include "tss/inverse/saturation.hpp"
 #include "tss/model/trim.hpp"
 #include "tss/sim/control_history.hpp"
 #include "tss/sim/forward_simulation.hpp"
@@ -29,13 +30,6 @@ inline const char* to_string(Method m) {
       return "integration";
   }
   return "?";
-}
-
-// The message of every method when a control leaves its limits: time, control, value, range.
-inline std::string saturation_message(double t, int role, double value, double lo, double hi) {
-  return "control " + std::string(core::kControlNames[role]) +
-         " saturates at t = " + std::to_string(t) + " s: needs " + std::to_string(value) +
-         ", limits [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
 }
 
 struct SlowRecord {
@@ -70,7 +64,10 @@ struct RunMetrics {
   core::Vector3<double> peak_rates_deg_s = core::Vector3<double>::Zero();
   core::Vector3<double> final_rates_deg_s =
       core::Vector3<double>::Zero();  // max |p|,|q|,|r| over the last 2 s
-  bool within_limits = true;
+  bool within_limits = true;          // every control inside its position and rate limits
+  // solver.saturation: hold. From the end of the last saturation interval to the time the
+  // position error falls below kRecoveredErrorM for good (NaN: no saturation, or never).
+  double recovery_time_s = std::numeric_limits<double>::quiet_NaN();
   // Oscillation measure: sign changes per second of the control increment from one delta_t
   // to the next, counting increments above 1e-4 of the control's range. A smooth control
   // changes direction at its few extrema (well under 1/s); a step-to-step oscillation
@@ -90,6 +87,12 @@ struct InverseResult {
   std::string message;
   double failure_time_s = std::numeric_limits<double>::quiet_NaN();
   int failed_control = -1;  // role index of a saturated control, or -1
+  // solver.saturation and, in hold mode, every span a control was held at a limit.
+  SaturationMode saturation_mode = SaturationMode::kStop;
+  std::vector<SaturationInterval> saturations;
+  // hold: slow intervals solved by the held problem (a control on a limit or not: the
+  // attitude-rate bound alone also counts).
+  int held_slow_intervals = 0;
   double end_time_s = 0.0;  // how far the controls were computed
 
   Method method = Method::kTss;

@@ -14,16 +14,19 @@
 // Where that does not converge quickly it restarts with forward-difference Jacobians.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "tss/core/solver_status.hpp"
 #include "tss/inverse/command_spline.hpp"
 #include "tss/inverse/options.hpp"
 #include "tss/inverse/quasi_steady.hpp"
+#include "tss/inverse/saturation.hpp"
 #include "tss/inverse/slow_jacobians.hpp"
 #include "tss/inverse/slow_prediction.hpp"
 #include "tss/model/model_concept.hpp"
 #include "tss/model/rigid_body.hpp"
+#include "tss/numerics/box_least_squares.hpp"
 #include "tss/numerics/newton.hpp"
 #include "tss/numerics/slsqp.hpp"
 #include "tss/sim/counted_dynamics.hpp"
@@ -39,7 +42,26 @@ struct SlowSolution {
   double extra_residual = 0.0;
   int iterations = 0;         // condition evaluations by SLSQP and the polish
   int violated_control = -1;  // role index when saturated
+  LimitViolation violation;   // of the collective's rate limit, when that is what failed
   std::string message;
+  // solver.saturation: hold. The collective on a bound of its box (position limits and the
+  // rate limit from the previous interval's), the quasi-steady fast controls u_F_bar on their
+  // position limits, and the unconstrained square solution where Newton found one.
+  numerics::Bound held_collective = numerics::Bound::kFree;
+  LimitKind held_collective_kind = LimitKind::kPosition;
+  numerics::BoundSet<3> held_quasi_steady{numerics::Bound::kFree, numerics::Bound::kFree,
+                                          numerics::Bound::kFree};
+  bool held() const {
+    if (held_collective != numerics::Bound::kFree) return true;
+    for (auto b : held_quasi_steady)
+      if (b != numerics::Bound::kFree) return true;
+    return false;
+  }
+  SlowControl unconstrained_z = SlowControl::Constant(NAN);
+  // hold: the interval was solved by the held problem (not the square one), with or without a
+  // control on a limit: its conditions were out of reach inside the limits or the
+  // attitude-rate bound.
+  bool solved_held = false;
 };
 
 template <model::RotorcraftModel Model>
@@ -58,6 +80,8 @@ class SlowProblem : private numerics::SlsqpProblem {
   // forward-difference step of their fresh Jacobians.
   static constexpr int kPolishSteps = 4;
   static constexpr double kPolishDifferenceStep = 1e-7;
+  // An attitude change this far (rad) past the attitude-rate bound still counts as within it.
+  static constexpr double kAttitudeRateSlack = 1e-12;
   // Below this mid-interval speed (m/s) sideslip is undefined and the heading is held instead.
   static constexpr double kSideslipMinSpeedMps = 1.0;
 
@@ -75,9 +99,43 @@ class SlowProblem : private numerics::SlsqpProblem {
   SlowProblem(const SlowProblem&) = delete;
   SlowProblem& operator=(const SlowProblem&) = delete;
 
-  // Solves one interval from `start` so that R(t0 + Delta_t) = target; z_guess warm-starts.
-  SlowSolution solve(const SlowStart& start, const core::Vector3<double>& target_position_I,
-                     const SlowControl& z_guess) {
+  // Solves one interval from `start` so that R(t0 + Delta_t) = target; z_guess warm-starts
+  // and is the previous interval's solution, which the collective's rate limit is measured from.
+  // target_velocity_I: where the velocity should be at the end (hold mode's objective only).
+  SlowSolution solve(
+      const SlowStart& start, const core::Vector3<double>& target_position_I,
+      const SlowControl& z_guess,
+      const core::Vector3<double>& target_velocity_I = core::Vector3<double>::Zero()) {
+    target_velocity_ = target_velocity_I;
+    SlowSolution sol = solve_square(start, target_position_I, z_guess);
+    const auto& lim = f_.model().limits();
+    if (sol.status == core::SolverStatus::kConverged && lim.has_rate_limit(core::kDeltaC)) {
+      core::Control previous = core::Control::Zero(), now = core::Control::Zero();
+      previous(core::kDeltaC) = z_guess(0);
+      now(core::kDeltaC) = sol.z(0);
+      sol.violation = first_limit_violation(lim, previous, options_.slow_step_s, now,
+                                            {false, false, true, false});
+      if (sol.violation.control >= 0) {
+        sol.status = core::SolverStatus::kSaturated;
+        sol.violated_control = core::kDeltaC;
+      }
+    }
+    if (options_.saturation == SaturationMode::kStop) return sol;
+    // hold: an exact solution that tilts faster than saturation_attitude_rate_rad_s is held to
+    // it too. The drift correction after a saturation asks for large corrections, and the
+    // square problem meets them with attitude jumps (34 deg of pitch in one interval on the
+    // hurdle-hop below the collective) that rate-limited cyclic cannot follow.
+    const double turn = options_.saturation_attitude_rate_rad_s * options_.slow_step_s;
+    const bool tilts_too_fast = std::abs(sol.z(1) - z_guess(1)) > turn + kAttitudeRateSlack ||
+                                std::abs(sol.z(2) - z_guess(2)) > turn + kAttitudeRateSlack;
+    if (sol.status == core::SolverStatus::kConverged && !tilts_too_fast) return sol;
+    return solve_held(sol, z_guess);
+  }
+
+ private:
+  // The square problem: the conditions met exactly, the collective within its range.
+  SlowSolution solve_square(const SlowStart& start, const core::Vector3<double>& target_position_I,
+                            const SlowControl& z_guess) {
     begin_interval(start, target_position_I, z_guess);
     const auto& lim = f_.model().limits();
     const double tilt = options_.max_tilt_rad, heading = options_.max_heading_change_rad;
@@ -115,6 +173,21 @@ class SlowProblem : private numerics::SlsqpProblem {
       sol.status = core::SolverStatus::kNonFinite;
     }
     return sol;
+  }
+
+ public:
+  // The conditions of one interval at z, as the solver sees them: for diagnostics and tests.
+  struct ConditionsAt {
+    core::Vector3<double> position_error;     // R(t1) - R_target, m
+    core::Vector3<double> end_velocity_I;     // V(t1), m/s
+    double extra = 0.0;                       // beta or psi error, rad
+    core::Vector3<double> fast_controls_bar;  // u_F_bar
+  };
+  ConditionsAt conditions_at(const SlowStart& start, const core::Vector3<double>& target_position_I,
+                             const SlowControl& z_guess, const SlowControl& z) {
+    begin_interval(start, target_position_I, z_guess);
+    const Conditions c = conditions(z);
+    return {c.position_error, c.prediction.end_velocity, c.extra, c.prediction.fast_controls_bar};
   }
 
   // Slow states at the end of the interval from `start` with the slow control z held.
@@ -258,6 +331,178 @@ class SlowProblem : private numerics::SlsqpProblem {
     }
   }
 
+  // hold: where the square problem has no solution inside the limits, the point of the box
+  // (collective within its range and its rate limit from z_guess, tilt and heading bounds,
+  // u_F_bar within its limits) that minimises the weighted error it leaves.
+  SlowSolution solve_held(const SlowSolution& square, const SlowControl& z_guess) {
+    const auto& lim = f_.model().limits();
+    const double tilt = options_.max_tilt_rad, heading = options_.max_heading_change_rad;
+    core::Control previous = core::Control::Zero();
+    previous(core::kDeltaC) = z_guess(0);
+    const ControlBox box = step_box(lim, previous, options_.slow_step_s);
+    // The attitude moves at most saturation_attitude_rate_rad_s from the previous interval's:
+    // a held interval cannot chase its target with attitudes the fast problem cannot reach.
+    const double turn = options_.saturation_attitude_rate_rad_s * options_.slow_step_s;
+    const double lower[4] = {box.lo(core::kDeltaC), std::max(-tilt, z_guess(1) - turn),
+                             std::max(-tilt, z_guess(2) - turn),
+                             z_guess(3) - std::min(heading, turn)};
+    const double upper[4] = {box.hi(core::kDeltaC), std::min(tilt, z_guess(1) + turn),
+                             std::min(tilt, z_guess(2) + turn),
+                             z_guess(3) + std::min(heading, turn)};
+    if (!hold_) hold_.emplace(*this);
+    hold_->slsqp.set_bounds(lower, upper);
+    double z[4];
+    const SlowControl from = square.z.allFinite() ? square.z : z_guess;
+    for (int i = 0; i < 4; ++i) z[i] = std::clamp(from(i), lower[i], upper[i]);
+    hold_->forget();
+    const numerics::SlsqpOutcome out = hold_->slsqp.minimize(z);
+
+    SlowSolution sol;
+    sol.solved_held = true;
+    sol.z = Eigen::Map<const SlowControl>(z);
+    const Conditions c = conditions(sol.z);
+    sol.position_residual_m = c.position_error.norm();
+    sol.extra_residual = c.extra;
+    sol.fast_controls_bar = c.prediction.fast_controls_bar;
+    sol.start_point = c.prediction.start_point;
+    sol.unconstrained_z = unconstrained_solution(square.z.allFinite() ? square.z : z_guess);
+    const double slack = 1e-9;
+    if (sol.z(0) <= lower[0] + slack) sol.held_collective = numerics::Bound::kLower;
+    if (sol.z(0) >= upper[0] - slack) sol.held_collective = numerics::Bound::kUpper;
+    const double bound = sol.held_collective == numerics::Bound::kUpper ? upper[0] : lower[0];
+    sol.held_collective_kind =
+        bound == (sol.held_collective == numerics::Bound::kUpper ? lim.max(core::kDeltaC)
+                                                                 : lim.min(core::kDeltaC))
+            ? LimitKind::kPosition
+            : LimitKind::kRate;
+    const Eigen::Matrix<double, 6, 1> g = fast_limit_values(c.prediction.fast_controls_bar);
+    for (int k = 0; k < 3; ++k) {
+      if (g(k) >= -slack) sol.held_quasi_steady[k] = numerics::Bound::kUpper;
+      if (g(3 + k) >= -slack) sol.held_quasi_steady[k] = numerics::Bound::kLower;
+    }
+    const bool met = sol.position_residual_m <= options_.position_tolerance_m &&
+                     std::abs(c.extra) < options_.extra_condition_tolerance_rad;
+    sol.iterations = evaluations_;
+    // Whatever point SLSQP stopped at is the best this interval can do: the collective and the
+    // attitude are inside their bounds by construction, and u_F_bar, which is not flown (the
+    // fast problem holds the flown cyclic and pedals), is reported where it sits on or beyond
+    // a limit. An interval that only the attitude-rate bound keeps from its target is a
+    // consequence of an earlier saturation. Only a non-finite point fails.
+    if (!sol.z.allFinite() || !c.position_error.allFinite()) {
+      sol.status = core::SolverStatus::kNonFinite;
+      sol.message = "hold: non-finite slow solution (NLopt SLSQP status " +
+                    std::to_string(out.nlopt_code) + ")";
+      return sol;
+    }
+    sol.status = core::SolverStatus::kConverged;
+    if (met) {  // no hold needed after all
+      sol.held_collective = numerics::Bound::kFree;
+      sol.held_quasi_steady.fill(numerics::Bound::kFree);
+    } else {
+      for (int k = 0; k < 3; ++k) {  // beyond a limit counts as on it
+        if (g(k) > 0.0) sol.held_quasi_steady[k] = numerics::Bound::kUpper;
+        if (g(3 + k) > 0.0) sol.held_quasi_steady[k] = numerics::Bound::kLower;
+      }
+    }
+    return sol;
+  }
+
+  // Newton on the square system without bounds from z: the demand beyond the limits.
+  SlowControl unconstrained_solution(const SlowControl& z) {
+    numerics::NewtonSettings settings;
+    settings.max_iterations = 2 * kPolishSteps;
+    settings.tolerance = options_.position_tolerance_m;
+    settings.finite_difference_step = kPolishDifferenceStep;
+    settings.update = numerics::JacobianUpdate::kFresh;
+    const auto out = numerics::solve_newton<4>(
+        [&](const SlowControl& zz, bool) { return conditions(zz).equalities(); }, z, settings);
+    return out.status == core::SolverStatus::kConverged ? out.x : SlowControl::Constant(NAN);
+  }
+
+  // The weighted error of one held interval, rho = (R(t1) - R_target, tau (V(t1) - V_target),
+  // w (extra-condition error)), tau = 1 / drift_bandwidth (the velocity error counts as the
+  // position error it makes one time constant later; without it the greedy position-only
+  // objective trades all the speed for height), and the u_F_bar limits as inequalities, with
+  // forward-difference Jacobians. SLSQP minimising 1/2 |rho|^2 on this is the hold of one
+  // slow interval.
+  struct HoldProblem final : numerics::SlsqpProblem {
+    // Relative step 1e-10 in z or relative change 1e-14 of the error; enough evaluations for
+    // the 4 unknowns to settle on their bounds.
+    static constexpr numerics::SlsqpSettings kSettings{1e-10, 1e-10, 1e-14};
+    static constexpr int kMaxEvaluations = 200;
+    // A small pull toward the warm start picks one point where several leave the same error.
+    static constexpr double kRegularisation = 1e-8;
+    using Weighted = Eigen::Matrix<double, 7, 1>;
+
+    explicit HoldProblem(SlowProblem& p) : problem(p), slsqp(4, 0, 6, *this, kSettings) {
+      slsqp.set_max_evaluations(kMaxEvaluations);
+    }
+    SlowProblem& problem;
+    numerics::Slsqp slsqp;
+    struct Point {
+      SlowControl z = SlowControl::Constant(NAN);
+      Weighted rho = Weighted::Zero();
+      Eigen::Matrix<double, 6, 1> limits = Eigen::Matrix<double, 6, 1>::Zero();
+      bool has_jacobian = false;
+    } at_point;
+    Eigen::Matrix<double, 7, 4> rho_jacobian = Eigen::Matrix<double, 7, 4>::Zero();
+    Eigen::Matrix<double, 6, 4> limits_jacobian = Eigen::Matrix<double, 6, 4>::Zero();
+
+    void forget() { at_point.z.setConstant(NAN); }
+    void evaluate(const SlowControl& z, Weighted& rho, Eigen::Matrix<double, 6, 1>& g) {
+      const Conditions c = problem.conditions(z);
+      rho = problem.held_error(c);
+      g = problem.fast_limit_values(c.prediction.fast_controls_bar);
+    }
+    const Point& at(const double* x, bool with_jacobian) {
+      const SlowControl z = Eigen::Map<const SlowControl>(x);
+      if (at_point.z != z) {
+        at_point.z = z;
+        evaluate(z, at_point.rho, at_point.limits);
+        at_point.has_jacobian = false;
+      }
+      if (with_jacobian && !at_point.has_jacobian) {
+        for (int j = 0; j < 4; ++j) {
+          SlowControl zp = z;
+          const double h = 1e-7 * (1.0 + std::abs(z(j)));
+          zp(j) += h;
+          Weighted rho;
+          Eigen::Matrix<double, 6, 1> g;
+          evaluate(zp, rho, g);
+          rho_jacobian.col(j) = (rho - at_point.rho) / h;
+          limits_jacobian.col(j) = (g - at_point.limits) / h;
+        }
+        at_point.has_jacobian = true;
+      }
+      return at_point;
+    }
+    double objective(const double* x, double* grad) override {
+      const Point& p = at(x, grad != nullptr);
+      const SlowControl d = p.z - problem.guess_;
+      if (grad) {
+        Eigen::Map<Eigen::Matrix<double, 4, 1>> g(grad);
+        g = rho_jacobian.transpose() * p.rho + kRegularisation * d;
+      }
+      const double value = 0.5 * p.rho.squaredNorm() + 0.5 * kRegularisation * d.squaredNorm();
+      return std::isfinite(value) ? value : HUGE_VAL;
+    }
+    void equalities(const double*, double*, double*) override {}
+    void inequalities(const double* x, double* values, double* jacobian) override {
+      const Point& p = at(x, jacobian != nullptr);
+      copy_out<6>(p.limits, limits_jacobian, values, jacobian);
+    }
+  };
+
+  // rho of HoldProblem at the conditions c (m).
+  Eigen::Matrix<double, 7, 1> held_error(const Conditions& c) const {
+    Eigen::Matrix<double, 7, 1> rho;
+    rho.head<3>() = c.position_error;
+    rho.segment<3>(3) =
+        (c.prediction.end_velocity - target_velocity_) / options_.drift_bandwidth_rad_s;
+    rho(6) = options_.saturation_extra_weight_m_per_rad * c.extra;
+    return rho;
+  }
+
   // SlsqpProblem. Objective: stay close to the warm start (the conditions are square, so this
   // only picks among solutions when several exist).
   double objective(const double* x, double* grad) override {
@@ -292,6 +537,8 @@ class SlowProblem : private numerics::SlsqpProblem {
   SlowControl found_z_ = SlowControl::Zero();
   Conditions found_conditions_;
   int evaluations_ = 0;
+  std::optional<HoldProblem> hold_;  // its optimizer only once an interval needs it
+  core::Vector3<double> target_velocity_ = core::Vector3<double>::Zero();
 };
 
 }  // namespace tss::inverse

@@ -31,6 +31,7 @@ struct SolveOptions {
     lo.step_solver = lo_solver;
     lo.jacobian_update = tss.jacobian_update;
     lo.verification_integrator = tss.verification_integrator;
+    lo.saturation = tss.saturation;
     return lo;
   }
 

@@ -8,6 +8,7 @@
 //    problem, then the open-loop verifying simulation.
 // Both return open-loop control histories.
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "tss/inverse/attitude_filter.hpp"
@@ -27,6 +28,13 @@ inline core::Vector3<double> critically_damped(const core::Vector3<double>& e0,
                                                const core::Vector3<double>& e_dot0, double w,
                                                double tau) {
   return (e0 + (e_dot0 + w * e0) * tau) * std::exp(-w * tau);
+}
+
+// Its rate: (e_dot0 - w (e_dot0 + w e0) tau) e^-w tau.
+inline core::Vector3<double> critically_damped_rate(const core::Vector3<double>& e0,
+                                                    const core::Vector3<double>& e_dot0, double w,
+                                                    double tau) {
+  return (e_dot0 - w * (e_dot0 + w * e0) * tau) * std::exp(-w * tau);
 }
 
 }  // namespace detail
@@ -73,6 +81,11 @@ class TssSolver {
     } else {
       solve_paper_scheme(x0, u0, z0, intervals, result);
     }
+    result.saturation_mode = options_.saturation;
+    result.saturations = std::move(saturations_.intervals());
+    saturations_ = SaturationLog();
+    result.held_slow_intervals = held_slow_intervals_;
+    held_slow_intervals_ = 0;
     if (options_.verification_reuses_fast_flight()) {
       close_reused_flight(x_end_, result);
     } else {
@@ -114,17 +127,22 @@ class TssSolver {
                               SlowControl& z) {
       const double t0 = i * dt;
       const auto des0 = desired_.at(t0), des1 = desired_.at(t0 + dt);
+      const core::Vector3<double> e0 = start.position_I - des0.position,
+                                  e_dot0 = start.velocity_I - des0.velocity;
+      const double w = options_.drift_bandwidth_rad_s;
+
       const core::Vector3<double> target =
-          des1.position + detail::critically_damped(start.position_I - des0.position,
-                                                    start.velocity_I - des0.velocity,
-                                                    options_.drift_bandwidth_rad_s, dt);
+          des1.position + detail::critically_damped(e0, e_dot0, w, dt);
+      const core::Vector3<double> target_velocity =
+          des1.velocity + detail::critically_damped_rate(e0, e_dot0, w, dt);
       const double c0 = phase_seconds_now();
-      const SlowSolution sol = slow.solve(start, target, guess);
+      const SlowSolution sol = slow.solve(start, target, guess, target_velocity);
       result.stats.slow.cpu_seconds += phase_seconds_now() - c0;
       result.stats.slow_evaluations += sol.iterations;
       result.slow.push_back(
           {t0, sol.z, sol.fast_controls_bar, sol.position_residual_m, sol.iterations});
       z = sol.z;
+      record_slow_hold(sol, guess, t0);
       return record_slow_failure(sol, t0, result);
     };
 
@@ -177,11 +195,13 @@ class TssSolver {
     for (int i = 0; i < intervals; ++i) {
       const double t0 = i * dt;
       const auto des0 = desired_.at(t0);
+      const auto des1 = desired_.at(t0 + dt);
       const SlowSolution sol =
-          slow.solve({des0.position, des0.velocity}, desired_.at(t0 + dt).position, z_prev);
+          slow.solve({des0.position, des0.velocity}, des1.position, z_prev, des1.velocity);
       result.stats.slow_evaluations += sol.iterations;
       result.slow.push_back(
           {t0, sol.z, sol.fast_controls_bar, sol.position_residual_m, sol.iterations});
+      record_slow_hold(sol, z_prev, t0);
       if (!record_slow_failure(sol, t0, result)) break;
       solutions.push_back(sol.z);
       z_prev = sol.z;
@@ -241,13 +261,23 @@ class TssSolver {
           const int role = fr.violated_control;
           const int idx = role == core::kDeltaA ? 0 : role == core::kDeltaB ? 1 : 2;
           result.failed_control = role;
-          result.message = saturation_message(tk, role, fr.fast_controls(idx),
-                                              model_.limits().min(role), model_.limits().max(role));
+          LimitViolation v = fr.violation;
+          if (v.control < 0) v = {role, LimitKind::kPosition, 0.0};  // Newton's last iterate
+          result.message = limit_message(tk, v, fr.fast_controls(idx), model_.limits());
         } else {
           result.message = "fast problem did not converge at t = " + std::to_string(tk) +
                            " s (attitude residual " + std::to_string(fr.residual_rad) + " rad)";
         }
         return false;
+      }
+      for (int j = 0; j < 3; ++j) {
+        if (fr.held[j] == numerics::Bound::kFree) continue;
+        const int role = kFastRoles[j];
+        const double excess = fr.unconstrained_converged
+                                  ? demand_beyond(model_.limits(), role, fr.held_kind[j], u_fast(j),
+                                                  fr.unconstrained(j), h)
+                                  : std::numeric_limits<double>::quiet_NaN();
+        saturations_.record(role, fr.held_kind[j], HoldingProblem::kFast, tk, tk + h, excess);
       }
       u_fast = fr.fast_controls;
       core::Control u;
@@ -281,6 +311,28 @@ class TssSolver {
     result.verification.message = result.flown.ok ? "" : "non-finite state at the end";
   }
 
+  // The controls a held slow interval kept at their limits, over [t0, t0 + Delta_t].
+  void record_slow_hold(const SlowSolution& sol, const SlowControl& previous, double t0) {
+    if (sol.status != core::SolverStatus::kConverged) return;
+    if (sol.solved_held) ++held_slow_intervals_;
+    if (!sol.held()) return;
+    const double dt = options_.slow_step_s;
+    if (sol.held_collective != numerics::Bound::kFree) {
+      const double excess =
+          std::isfinite(sol.unconstrained_z(0))
+              ? demand_beyond(model_.limits(), core::kDeltaC, sol.held_collective_kind, previous(0),
+                              sol.unconstrained_z(0), dt)
+              : std::numeric_limits<double>::quiet_NaN();
+      saturations_.record(core::kDeltaC, sol.held_collective_kind, HoldingProblem::kSlow, t0,
+                          t0 + dt, excess);
+    }
+    for (int j = 0; j < 3; ++j) {
+      if (sol.held_quasi_steady[j] == numerics::Bound::kFree) continue;
+      saturations_.record(kFastRoles[j], LimitKind::kPosition, HoldingProblem::kQuasiSteady, t0,
+                          t0 + dt, std::numeric_limits<double>::quiet_NaN());
+    }
+  }
+
   bool record_slow_failure(const SlowSolution& sol, double t0, InverseResult& result) {
     if (sol.status == core::SolverStatus::kConverged) return true;
     result.status = sol.status;
@@ -293,8 +345,10 @@ class TssSolver {
                            : role == core::kDeltaB ? sol.fast_controls_bar(1)
                                                    : sol.fast_controls_bar(2);
       result.failed_control = role;
-      result.message = saturation_message(t0, role, value, model_.limits().min(role),
-                                          model_.limits().max(role)) +
+      const LimitViolation v = sol.violation.control >= 0
+                                   ? sol.violation
+                                   : LimitViolation{role, LimitKind::kPosition, 0.0};
+      result.message = limit_message(t0, v, value, model_.limits()) +
                        " (slow problem: the trajectory is not flyable within the control limits)";
     } else {
       result.message = "slow problem did not converge at t = " + std::to_string(t0) +
@@ -310,6 +364,8 @@ class TssSolver {
   TssOptions options_;
   ProgressCallback progress_;
   State x_end_ = State::Zero();  // where the flown sub-intervals have got to
+  SaturationLog saturations_;    // hold: the controls kept at their limits so far
+  int held_slow_intervals_ = 0;  // hold: slow intervals the held problem solved so far
 };
 
 }  // namespace tss::inverse

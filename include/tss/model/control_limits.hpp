@@ -1,6 +1,13 @@
 #pragma once
-// Control ranges in the model's native unit, and the fraction-of-full-range convention of
-// the paper's figures (-1..1 for delta_A, delta_B, delta_P; 0..1 for delta_C).
+// Control ranges and rate limits in the model's native unit, and the fraction-of-full-range
+// convention of the paper's figures (-1..1 for delta_A, delta_B, delta_P; 0..1 for delta_C).
+//
+// Rate of a control history: the controls are constant over each control step delta_t
+// (a C1 spline for the two-timescale collective), so the rate of a piecewise-constant control
+// is its change from one step to the next divided by delta_t, the actuator's ramp between
+// the two values; |u_k - u_(k-1)| <= rate_per_s * delta_t.
+#include <cmath>
+#include <limits>
 #include <string>
 
 #include "tss/core/state.hpp"
@@ -14,6 +21,8 @@ inline constexpr double kLimitTolerance = 1e-9;
 struct ControlLimits {
   core::Control min = core::Control::Constant(-1.0);
   core::Control max = core::Control::Constant(1.0);
+  // Largest |du/dt| (native unit per second); infinity: no rate limit.
+  core::Control rate_per_s = core::Control::Constant(std::numeric_limits<double>::infinity());
 
   bool contains(const core::Control& u, double tolerance = 0.0) const {
     return ((u - min).array() >= -tolerance).all() && ((max - u).array() >= -tolerance).all();
@@ -29,10 +38,15 @@ struct ControlLimits {
     const double unit = (value - min(i)) / (max(i) - min(i));
     return i == core::kDeltaC ? unit : 2.0 * unit - 1.0;
   }
+  bool has_rate_limit(int i) const { return std::isfinite(rate_per_s(i)); }
   bool is_valid(std::string* why = nullptr) const {
     for (int i = 0; i < core::kControlSize; ++i) {
       if (!(min(i) < max(i))) {
         if (why) *why = std::string(core::kControlNames[i]) + ": min must be below max";
+        return false;
+      }
+      if (!(rate_per_s(i) > 0.0)) {
+        if (why) *why = std::string(core::kControlNames[i]) + ": rate limit must be positive";
         return false;
       }
     }

@@ -25,8 +25,7 @@ template <typename Scalar>
 struct Evaluation {
   Loads<Scalar> total;  // aerodynamic loads about the c.g., body axes (gravity excluded)
   Loads<Scalar> main_rotor, tail_rotor, fuselage, tailplane, fin;
-  DiscSolution<Scalar> disc;  // hub-wind axes
-  Scalar sideslip_hub_wind_rad{0};
+  DiscSolution<Scalar> disc;                                             // hub-wind axes
   core::Vector3<Scalar> flapping_shaft = core::Vector3<Scalar>::Zero();  // beta_0, 1c, 1s
   Scalar main_rotor_power_W{0}, tail_rotor_power_W{0};
   Scalar tail_rotor_lambda_i{0};
@@ -115,7 +114,6 @@ class HelisimModel {
     }
     const Scalar psi_w = atan2(v_hub_s(1), v_hub_s(0));
     const Scalar cw = cos(psi_w), sw = sin(psi_w);
-    e.sideslip_hub_wind_rad = psi_w;
     DiscInput<Scalar> in;
     in.mu = sqrt(v_hub_s(0) * v_hub_s(0) + v_hub_s(1) * v_hub_s(1)) / tip;
     in.mu_z = v_hub_s(2) / tip;

@@ -28,12 +28,11 @@ Scalar solve_glauert_inflow(const Scalar& c0, const Scalar& c1, const Scalar& mu
     return Scalar(2) * li * V - (c0 + c1 * li);
   };
   Scalar lo(-1), hi(1);
-  // Start from the hover or high-speed estimate, whichever is smaller.
-  const Scalar thrust_guess = c0;
-  Scalar li = thrust_guess >= Scalar(0) ? sqrt(thrust_guess / Scalar(2) + Scalar(1e-30))
-                                        : -sqrt(-thrust_guess / Scalar(2));
+  // Start from the hover or high-speed estimate at the thrust coefficient c0, whichever is
+  // smaller.
+  Scalar li = c0 >= Scalar(0) ? sqrt(c0 / Scalar(2) + Scalar(1e-30)) : -sqrt(-c0 / Scalar(2));
   if (abs(mu) > Scalar(1e-3)) {
-    const Scalar forward = thrust_guess / (Scalar(2) * abs(mu));
+    const Scalar forward = c0 / (Scalar(2) * abs(mu));
     if (abs(forward) < abs(li)) li = forward;
   }
   for (int iteration = 0; iteration < 60; ++iteration) {

@@ -1,0 +1,168 @@
+#pragma once
+// Least squares inside a box, for the controls held at their limits (solver.saturation:
+// hold): the fast problem (3 unknowns), LO and integration steps (4).
+//  - box_linear_least_squares: the exact minimiser of |J d + r|^2 over lo <= d <= hi, by
+//    trying every active set (3^N of them: 27 for N = 3, 81 for N = 4). The problem is
+//    convex, so the best feasible candidate is the global minimiser; no tolerances to tune.
+//  - solve_box_gauss_newton: Gauss-Newton on a nonlinear residual, each step that box
+//    problem on a forward-difference Jacobian, with a backtracking line search; it stops
+//    when the residual meets the tolerance or at a stationary (KKT) point of 1/2 |r|^2.
+// Fixed-size types only: no heap allocation.
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace tss::numerics {
+
+// Where a variable ends up: free, or on its lower or upper bound.
+enum class Bound : signed char { kLower = -1, kFree = 0, kUpper = 1 };
+
+template <int N>
+using BoundSet = std::array<Bound, N>;
+
+// Exact minimiser of |J d + r|^2 subject to lo <= d <= hi (lo <= hi componentwise).
+template <int M, int N>
+Eigen::Matrix<double, N, 1> box_linear_least_squares(const Eigen::Matrix<double, M, N>& J,
+                                                     const Eigen::Matrix<double, M, 1>& r,
+                                                     const Eigen::Matrix<double, N, 1>& lo,
+                                                     const Eigen::Matrix<double, N, 1>& hi) {
+  using VectorN = Eigen::Matrix<double, N, 1>;
+  int combinations = 1;
+  for (int i = 0; i < N; ++i) combinations *= 3;
+  constexpr double kFeasibility = 1e-12;
+  VectorN best = lo.cwiseMax(VectorN::Zero()).cwiseMin(hi);  // feasible fallback
+  double best_value = (J * best + r).squaredNorm();
+  for (int code = 0; code < combinations; ++code) {
+    VectorN d = VectorN::Zero();
+    Eigen::Matrix<double, M, N> J_free = J;
+    int c = code;
+    for (int i = 0; i < N; ++i, c /= 3) {
+      const int state = c % 3;  // 0 free, 1 lower, 2 upper
+      if (state == 0) continue;
+      d(i) = state == 1 ? lo(i) : hi(i);
+      J_free.col(i).setZero();
+    }
+    // Minimum-norm least squares on the free columns: zero columns get zero components.
+    const Eigen::Matrix<double, M, 1> rhs = -(r + J * d);
+    const Eigen::CompleteOrthogonalDecomposition<Eigen::Matrix<double, M, N>> cod(J_free);
+    const VectorN d_free = cod.solve(rhs);
+    bool feasible = true;
+    c = code;
+    for (int i = 0; i < N; ++i, c /= 3) {
+      if (c % 3 != 0) continue;
+      d(i) = d_free(i);
+      const double scale = kFeasibility * (1.0 + std::abs(lo(i)) + std::abs(hi(i)));
+      if (!(d(i) >= lo(i) - scale && d(i) <= hi(i) + scale)) feasible = false;
+      d(i) = std::clamp(d(i), lo(i), hi(i));
+    }
+    if (!feasible) continue;
+    const double value = (J * d + r).squaredNorm();
+    if (value < best_value) {
+      best_value = value;
+      best = d;
+    }
+  }
+  return best;
+}
+
+struct BoxGaussNewtonSettings {
+  int max_iterations = 30;
+  double tolerance = 1e-9;               // infinity norm of the residual: met, stop
+  double finite_difference_step = 1e-6;  // on the unknowns, pointed into the box
+  // Stationary when a full step moves no unknown by more than this (relative to 1 + |x|).
+  double step_tolerance = 1e-10;
+  int max_backtracks = 12;
+};
+
+template <int M, int N>
+struct BoxGaussNewtonOutcome {
+  Eigen::Matrix<double, N, 1> x;
+  Eigen::Matrix<double, M, 1> residual;
+  BoundSet<N> bounds{};       // which unknowns sit on a bound at x
+  bool residual_met = false;  // |residual|_inf < tolerance
+  bool stationary = false;    // a KKT point of 1/2 |r|^2 in the box (to the step tolerance)
+  bool finite = true;
+  int iterations = 0;
+};
+
+// The bounds x sits on (within a relative 1e-12 of the box).
+template <int N>
+BoundSet<N> bounds_at(const Eigen::Matrix<double, N, 1>& x, const Eigen::Matrix<double, N, 1>& lo,
+                      const Eigen::Matrix<double, N, 1>& hi) {
+  BoundSet<N> b{};
+  for (int i = 0; i < N; ++i) {
+    const double slack = 1e-12 * (1.0 + std::abs(lo(i)) + std::abs(hi(i)));
+    b[i] = x(i) <= lo(i) + slack   ? Bound::kLower
+           : x(i) >= hi(i) - slack ? Bound::kUpper
+                                   : Bound::kFree;
+  }
+  return b;
+}
+
+// residual(x, probe) -> Eigen::Matrix<double, M, 1>, as for solve_newton: probe is true for
+// the finite-difference evaluations, and the last call with probe == false is at the returned x.
+template <int M, int N, typename Residual>
+BoxGaussNewtonOutcome<M, N> solve_box_gauss_newton(Residual&& residual,
+                                                   const Eigen::Matrix<double, N, 1>& start,
+                                                   const Eigen::Matrix<double, N, 1>& lo,
+                                                   const Eigen::Matrix<double, N, 1>& hi,
+                                                   const BoxGaussNewtonSettings& settings) {
+  using VectorN = Eigen::Matrix<double, N, 1>;
+  using VectorM = Eigen::Matrix<double, M, 1>;
+  BoxGaussNewtonOutcome<M, N> out;
+  VectorN x = start.cwiseMax(lo).cwiseMin(hi);
+  VectorM r = residual(x, false);
+  VectorN last_recorded = x;  // where the last non-probe evaluation was
+  for (out.iterations = 0; out.iterations < settings.max_iterations; ++out.iterations) {
+    if (!r.allFinite()) {
+      out.finite = false;
+      break;
+    }
+    if (r.template lpNorm<Eigen::Infinity>() < settings.tolerance) {
+      out.residual_met = true;
+      break;
+    }
+    Eigen::Matrix<double, M, N> J;
+    for (int j = 0; j < N; ++j) {
+      VectorN xp = x;
+      const double h = x(j) + settings.finite_difference_step <= hi(j)
+                           ? settings.finite_difference_step
+                           : -settings.finite_difference_step;
+      xp(j) += h;
+      J.col(j) = (residual(xp, true) - r) / h;
+    }
+    const VectorN step = box_linear_least_squares<M, N>(J, r, lo - x, hi - x);
+    if ((step.array().abs() <= settings.step_tolerance * (1.0 + x.array().abs())).all()) {
+      out.stationary = true;
+      break;
+    }
+    // Backtrack until 1/2 |r|^2 decreases; the box is convex, so every trial stays inside.
+    double alpha = 1.0;
+    bool decreased = false;
+    VectorN x_new;
+    VectorM r_new;
+    for (int k = 0; k <= settings.max_backtracks; ++k, alpha *= 0.5) {
+      x_new = (x + alpha * step).cwiseMax(lo).cwiseMin(hi);
+      r_new = residual(x_new, false);
+      last_recorded = x_new;
+      if (r_new.allFinite() && r_new.squaredNorm() < r.squaredNorm()) {
+        decreased = true;
+        break;
+      }
+    }
+    if (!decreased) {  // no descent along a Gauss-Newton direction: stationary to precision
+      out.stationary = true;
+      break;
+    }
+    x = x_new;
+    r = r_new;
+  }
+  if (last_recorded != x) r = residual(x, false);
+  out.x = x;
+  out.residual = r;
+  out.bounds = bounds_at<N>(x, lo, hi);
+  return out;
+}
+
+}  // namespace tss::numerics

@@ -1,0 +1,227 @@
+// solver.saturation end to end through the command: the acceptance cases of the saturation
+// contract (docs/maneuver-format.md, "Actuator limits").
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli_fixtures.hpp"
+#include "tss/core/units.hpp"
+#include "tss/io/any_model.hpp"
+#include "tss/io/maneuver_file.hpp"
+
+using namespace tss_test;
+
+namespace {
+
+std::string example(const std::string& name) {
+  return std::string(TSS_DATA) + "/../examples/saturation/" + name + ".yaml";
+}
+
+nlohmann::json read_json(const fs::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The limits of the model a maneuver file flies, as the command loads them.
+tss::model::ControlLimits limits_of(const std::string& maneuver_path) {
+  const auto m = tss::io::load_maneuver_file(maneuver_path);
+  return tss::io::model_limits(tss::io::make_any_model(m));
+}
+
+const char* const kControls[] = {"delta_A", "delta_B", "delta_C", "delta_P"};
+
+// Every CSV row inside the position limits; consecutive rows inside the rate limits. The
+// cyclic and pedals are constant over delta_t = 1/16 s (the shipped steps) and ramp over it;
+// the two-timescale collective is sampled every row (delta_eta = 1/32 s).
+void expect_rows_within_limits(const Csv& csv, const tss::model::ControlLimits& lim,
+                               bool collective_is_spline) {
+  const double delta_t = 1.0 / 16.0;
+  const auto& t = csv["t"];
+  for (int c = 0; c < 4; ++c) {
+    const auto& u = csv[kControls[c]];
+    for (std::size_t k = 0; k < csv.rows(); ++k) {
+      ASSERT_GE(u[k], lim.min(c) - 2e-8) << kControls[c] << " at t = " << t[k];
+      ASSERT_LE(u[k], lim.max(c) + 2e-8) << kControls[c] << " at t = " << t[k];
+    }
+    if (!lim.has_rate_limit(c)) continue;
+    for (std::size_t k = 0; k + 2 < csv.rows(); ++k) {
+      const double step = c == 2 && collective_is_spline ? t[k + 1] - t[k] : delta_t;
+      // 2e-8: the CSV's 8 decimals of a control.
+      ASSERT_LE(std::abs(u[k + 1] - u[k]), lim.rate_per_s(c) * step + 2e-8)
+          << kControls[c] << " rate at t = " << t[k];
+    }
+  }
+}
+
+}  // namespace
+
+TEST(CliSaturation, TheImpossibleHopStopsInStopModeAsBefore) {
+  const auto r = run("'" + example("hurdle_hop_60m_10s") + "' --saturation stop --report r.json",
+                     "sat_hop_stop");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("control delta_C saturates"), std::string::npos) << r.output;
+  const auto report = read_json(r.dir / "r.json");
+  EXPECT_EQ(report["saturation_mode"], "stop");
+  EXPECT_EQ(report["saturated_control"], "delta_C");
+  EXPECT_TRUE(report["saturation_intervals"].empty());
+  EXPECT_EQ(report["held_slow_intervals"], 0);
+}
+
+TEST(CliSaturation, TheImpossibleHopInHoldModeRunsToTheEndInsideTheLimits) {
+  const std::string path = example("hurdle_hop_60m_10s");
+  const auto r = run("'" + path + "' -o hop.csv --report r.json", "sat_hop_hold");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("saturated: held"), std::string::npos) << r.output;
+  const Csv csv = read_csv(r.dir / "hop.csv");
+  EXPECT_NEAR(csv["t"].back(), 25.0, 1e-9);
+  expect_rows_within_limits(csv, limits_of(path), true);
+
+  const auto report = read_json(r.dir / "r.json");
+  EXPECT_EQ(report["status"], "ok");
+  EXPECT_EQ(report["saturation_mode"], "hold");
+  EXPECT_TRUE(report["saturated"].get<bool>());
+  const auto& intervals = report["saturation_intervals"];
+  ASSERT_FALSE(intervals.empty());
+  double last_end = 0.0;
+  bool collective = false;
+  for (const auto& s : intervals) {
+    EXPECT_LT(s["start_s"].get<double>(), s["end_s"].get<double>());
+    last_end = std::max(last_end, s["end_s"].get<double>());
+    collective |= s["control"] == "delta_C" && s["limit"] == "position";
+  }
+  EXPECT_TRUE(collective) << intervals.dump(1);
+  EXPECT_GE(report["held_slow_intervals"].get<int>(), 5);  // the collective's held intervals
+
+  // The CSV's delta_C_sat marks the rows of the collective's intervals.
+  const auto& sat = csv["delta_C_sat"];
+  double marked = 0.0;
+  for (double v : sat) marked += v;
+  EXPECT_GT(marked, 0.0);
+}
+
+// With position limits only (examples/saturation/hurdle_hop_60m_10s_position_limits.yaml: rates
+// of 1000 deg/s, which never bind), the position error is back under 1 m within 10 s of the
+// end of the last saturation. With the shipped rate limits it is not (README, actuator
+// limits): that part of the hold is open.
+TEST(CliSaturation, WithPositionLimitsOnlyTheHopComesBackToThePathWithin10s) {
+  const auto r =
+      run("'" + example("hurdle_hop_60m_10s_position_limits") + "' -o hop.csv --report r.json",
+          "sat_hop_recovery");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Csv csv = read_csv(r.dir / "hop.csv");
+  const auto report = read_json(r.dir / "r.json");
+  double last_end = 0.0;
+  for (const auto& s : report["saturation_intervals"])
+    last_end = std::max(last_end, s["end_s"].get<double>());
+  const auto& t = csv["t"];
+  const auto& e = csv["position_error_m"];
+  double worst_after_10s = 0.0, worst = 0.0;
+  for (std::size_t k = 0; k < csv.rows(); ++k) {
+    worst = std::max(worst, e[k]);
+    if (t[k] >= last_end + 10.0) worst_after_10s = std::max(worst_after_10s, e[k]);
+  }
+  ASSERT_GT(last_end, 0.0);
+  ASSERT_LE(last_end + 10.0, t.back()) << "the run must last 10 s beyond the last saturation";
+  EXPECT_GT(worst, 1.0) << "the hop cannot be flown: the helicopter falls behind";
+  EXPECT_LT(worst_after_10s, 1.0);
+  ASSERT_TRUE(report["recovery_time_s"].is_number());
+  EXPECT_LT(report["recovery_time_s"].get<double>(), 10.0);
+}
+
+TEST(CliSaturation, LoAndIntegrationHoldTheSameWayAndReportIt) {
+  const std::string path = example("hurdle_hop_60m_10s");
+  for (const std::string method : {"lo", "integration"}) {
+    const auto r = run("'" + path + "' --method " + method + " -o hop.csv --report r.json",
+                       "sat_hop_" + method);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const Csv csv = read_csv(r.dir / "hop.csv");
+    EXPECT_NEAR(csv["t"].back(), 25.0, 1e-9);
+    expect_rows_within_limits(csv, limits_of(path), false);
+    const auto report = read_json(r.dir / "r.json");
+    ASSERT_FALSE(report["saturation_intervals"].empty()) << method;
+    EXPECT_EQ(report["saturation_intervals"][0]["problem"], "step");
+  }
+}
+
+TEST(CliSaturation, ABindingRateLimitOnTheSideStepIsReportedAndTheTargetStillReached) {
+  const std::string path = example("side_step_slow_cyclic");
+  const auto lim = limits_of(path);
+  ASSERT_NEAR(lim.rate_per_s(tss::core::kDeltaA), tss::core::deg_to_rad(4.0), 1e-15);
+  const auto r = run("'" + path + "' -o step.csv --report r.json", "sat_side_step");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Csv csv = read_csv(r.dir / "step.csv");
+  expect_rows_within_limits(csv, lim, true);
+  const auto report = read_json(r.dir / "r.json");
+  bool rate = false;
+  for (const auto& s : report["saturation_intervals"])
+    rate |= s["control"] == "delta_A" && s["limit"] == "rate";
+  EXPECT_TRUE(rate) << report["saturation_intervals"].dump(1);
+  EXPECT_LT(report["final_position_error_m"].get<double>(), 1.0);
+  // And in stop mode the same file ends at the rate limit.
+  const auto stopped = run("'" + path + "' --saturation stop", "sat_side_step_stop");
+  EXPECT_EQ(stopped.exit_code, 3);
+  EXPECT_NE(stopped.output.find("delta_A rate-saturates"), std::string::npos) << stopped.output;
+}
+
+// Maneuvers that never saturate give the same CSV in both modes, byte for byte: every shipped
+// maneuver, with each method.
+TEST(CliSaturation, ShippedManeuversGiveTheSameCsvInBothModes) {
+  int compared = 0;
+  for (const auto& entry : fs::directory_iterator(std::string(TSS_DATA) + "/maneuvers")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const std::string name = entry.path().stem().string();
+    const char* const variants[] = {"tss", "tss --no-drift-correction", "lo", "integration"};
+    for (const std::string method : variants) {
+      const std::string tag =
+          "sat_same_" + name + "_" + method.substr(0, 3) + std::to_string(method.size());
+      const std::string common = "'" + entry.path().string() + "' -q --method " + method;
+      const auto stop = run(common + " --saturation stop -o out.csv", tag + "_stop");
+      if (stop.exit_code == 3) continue;  // this method saturates on this maneuver
+      const auto hold = run(common + " --saturation hold -o out.csv", tag + "_hold");
+      ASSERT_EQ(stop.exit_code, 0) << name << " " << method << ": " << stop.output;
+      ASSERT_EQ(hold.exit_code, 0) << name << " " << method << ": " << hold.output;
+      EXPECT_EQ(read_text(stop.dir / "out.csv"), read_text(hold.dir / "out.csv"))
+          << name << " " << method;
+      ++compared;
+    }
+  }
+  EXPECT_GE(compared, 30) << "most shipped maneuvers fly with every method without saturating";
+}
+
+TEST(CliSaturation, BadSaturationValuesAreLocatedErrors) {
+  const fs::path dir = fs::temp_directory_path() / "tss_cli_sat_bad";
+  fs::create_directories(dir);
+  const std::string text = read_text(example("side_step_slow_cyclic"));
+  {
+    std::ofstream(dir / "mode.yaml")
+        << std::string(text).replace(text.find("saturation: hold"), 16, "saturation: clamp");
+    const auto r = run("'" + (dir / "mode.yaml").string() + "'", "sat_bad_mode");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.output.find("mode.yaml:"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("solver.saturation: expected stop or hold"), std::string::npos)
+        << r.output;
+  }
+  {
+    std::ofstream(dir / "rate.yaml")
+        << std::string(text).replace(text.find("theta_1c: 4.0"), 13, "theta_1c: -1");
+    const auto r = run("'" + (dir / "rate.yaml").string() + "'", "sat_bad_rate");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.output.find("rate.yaml:11:"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("model.control_rate_limits_deg_s.theta_1c: must be positive"),
+              std::string::npos)
+        << r.output;
+  }
+  const auto r =
+      run("'" + example("side_step_slow_cyclic") + "' --saturation clamp", "sat_bad_cli");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+}
