@@ -44,6 +44,7 @@ include(cmake/Dependencies.cmake)
 # Eigen is its only public dependency; NLopt and SUNDIALS stay private.
 add_library(tss_inverse_core
   src/numerics/slsqp.cpp
+  src/numerics/box_least_squares.cpp
   src/inverse/instantiations.cpp
   src/inverse/instantiations_helisim.cpp
   src/inverse/instantiations_helisim_dynamic.cpp

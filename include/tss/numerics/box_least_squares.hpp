@@ -8,10 +8,12 @@
 //    problem on a forward-difference Jacobian, with a backtracking line search; it stops
 //    when the residual meets the tolerance or at a stationary (KKT) point of 1/2 |r|^2.
 // Fixed-size types only: no heap allocation.
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <algorithm>
 #include <array>
 #include <cmath>
+
+#include "tss/numerics/box_linear_least_squares.hpp"
 
 namespace tss::numerics {
 
@@ -21,49 +23,24 @@ enum class Bound : signed char { kLower = -1, kFree = 0, kUpper = 1 };
 template <int N>
 using BoundSet = std::array<Bound, N>;
 
-// Exact minimiser of |J d + r|^2 subject to lo <= d <= hi (lo <= hi componentwise).
+// Exact minimiser of |J d + r|^2 subject to lo <= d <= hi (lo <= hi componentwise), by
+// trying every active set; compiled for the solvers' sizes (src/numerics/box_least_squares.cpp).
+Eigen::Vector3d box_linear_least_squares(const Eigen::Matrix3d& J, const Eigen::Vector3d& r,
+                                         const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+Eigen::Vector4d box_linear_least_squares(const Eigen::Matrix4d& J, const Eigen::Vector4d& r,
+                                         const Eigen::Vector4d& lo, const Eigen::Vector4d& hi);
+
+// Any other size (tests): the template.
 template <int M, int N>
 Eigen::Matrix<double, N, 1> box_linear_least_squares(const Eigen::Matrix<double, M, N>& J,
                                                      const Eigen::Matrix<double, M, 1>& r,
                                                      const Eigen::Matrix<double, N, 1>& lo,
                                                      const Eigen::Matrix<double, N, 1>& hi) {
-  using VectorN = Eigen::Matrix<double, N, 1>;
-  int combinations = 1;
-  for (int i = 0; i < N; ++i) combinations *= 3;
-  constexpr double kFeasibility = 1e-12;
-  VectorN best = lo.cwiseMax(VectorN::Zero()).cwiseMin(hi);  // feasible fallback
-  double best_value = (J * best + r).squaredNorm();
-  for (int code = 0; code < combinations; ++code) {
-    VectorN d = VectorN::Zero();
-    Eigen::Matrix<double, M, N> J_free = J;
-    int c = code;
-    for (int i = 0; i < N; ++i, c /= 3) {
-      const int state = c % 3;  // 0 free, 1 lower, 2 upper
-      if (state == 0) continue;
-      d(i) = state == 1 ? lo(i) : hi(i);
-      J_free.col(i).setZero();
-    }
-    // Minimum-norm least squares on the free columns: zero columns get zero components.
-    const Eigen::Matrix<double, M, 1> rhs = -(r + J * d);
-    const Eigen::CompleteOrthogonalDecomposition<Eigen::Matrix<double, M, N>> cod(J_free);
-    const VectorN d_free = cod.solve(rhs);
-    bool feasible = true;
-    c = code;
-    for (int i = 0; i < N; ++i, c /= 3) {
-      if (c % 3 != 0) continue;
-      d(i) = d_free(i);
-      const double scale = kFeasibility * (1.0 + std::abs(lo(i)) + std::abs(hi(i)));
-      if (!(d(i) >= lo(i) - scale && d(i) <= hi(i) + scale)) feasible = false;
-      d(i) = std::clamp(d(i), lo(i), hi(i));
-    }
-    if (!feasible) continue;
-    const double value = (J * d + r).squaredNorm();
-    if (value < best_value) {
-      best_value = value;
-      best = d;
-    }
+  if constexpr ((M == 3 && N == 3) || (M == 4 && N == 4)) {
+    return box_linear_least_squares(J, r, lo, hi);  // the compiled overload
+  } else {
+    return box_linear_least_squares_any<M, N>(J, r, lo, hi);
   }
-  return best;
 }
 
 struct BoxGaussNewtonSettings {
