@@ -12,6 +12,7 @@ option(TSS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TSS_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(TSS_BUILD_APPS "Build the tss_inverse command" ON)
 option(TSS_BUILD_FUZZERS "Build the libFuzzer harnesses (clang only; see fuzz/)" OFF)
+option(TSS_BUILD_PYTHON "Build the Python package's module (needs Python with nanobind)" OFF)
 
 # Reading maneuver and model files (also compiled on its own by the fuzz harness).
 set(TSS_INPUT_SOURCES
@@ -22,6 +23,7 @@ set(TSS_INPUT_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/flight_test_file.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/builtin_models.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/maneuver_file.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/yaml_overrides.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/text_file.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/trajectory_table.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/trajectory/expression_function.cpp)
@@ -31,6 +33,12 @@ include(cmake/Warnings.cmake)
 # Where the shipped models live in an installed tree (the build tree links the same path
 # beside its executables to the source's data/, see below).
 set(TSS_DATA_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/tss_inverse")
+# The absolute path compiled into tss_inverse::io as the last place to look for the data: set
+# once, from the prefix of the first configure. A cache variable, so that a later prefix
+# (scikit-build-core installs the Python package from build/release into a temporary wheel
+# prefix) neither recompiles the I/O layer nor points it at a directory that goes away.
+set(TSS_INSTALLED_DATA_DIR "${CMAKE_INSTALL_FULL_DATADIR}/tss_inverse" CACHE PATH
+    "Where the installed library looks for its data (models, maneuvers)")
 if(TSS_BUILD_FUZZERS)
   # The fuzz preset builds the harness alone (clang), without the solvers, the tests or the
   # dependencies only they need.
@@ -45,6 +53,8 @@ include(cmake/Dependencies.cmake)
 add_library(tss_inverse_core
   src/numerics/slsqp.cpp
   src/numerics/box_least_squares.cpp
+  src/numerics/eigenvalues.cpp
+  src/analysis/transmission_zeros.cpp
   src/inverse/instantiations.cpp
   src/inverse/instantiations_helisim.cpp
   src/inverse/instantiations_helisim_dynamic.cpp
@@ -66,7 +76,7 @@ target_link_libraries(tss_inverse_io
   PUBLIC tss_inverse_core
   PRIVATE yaml-cpp muparser::muparser nlohmann_json::nlohmann_json)
 target_compile_definitions(tss_inverse_io PRIVATE
-  TSS_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/tss_inverse")
+  TSS_INSTALLED_DATA_DIR="${TSS_INSTALLED_DATA_DIR}")
 tss_set_warnings(tss_inverse_io)
 set_target_properties(tss_inverse_io PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME io)
 
@@ -83,8 +93,11 @@ foreach(dir share apps/share)
   file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_BINARY_DIR}/${dir}/tss_inverse SYMBOLIC)
 endforeach()
 
-if(TSS_BUILD_APPS)
+if(TSS_BUILD_APPS OR TSS_BUILD_PYTHON)  # the Python package carries the command
   add_subdirectory(apps/tss_inverse)
+endif()
+if(TSS_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(TSS_BUILD_TESTS)
   enable_testing()

@@ -14,6 +14,7 @@ set(TSS_TEST_SOURCES
   test_frenet.cpp
   test_tss_solver.cpp
   test_maneuver_file.cpp
+  test_maneuver_overrides.cpp
   test_analysis.cpp
   test_lo_solver.cpp
   test_cli.cpp
@@ -60,27 +61,3 @@ tss_set_warnings(tss_allocation_tests)
 gtest_discover_tests(tss_allocation_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "TSS_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 
-# tools/plot_run.py needs a Python with matplotlib: Debian's python3-matplotlib (scripts/setup)
-# goes with /usr/bin/python3, which need not be the first python3 on PATH.
-find_package(Python3 COMPONENTS Interpreter)
-set(TSS_PLOT_PYTHON "")
-foreach(candidate /usr/bin/python3 ${Python3_EXECUTABLE})
-  if(NOT TSS_PLOT_PYTHON AND EXISTS "${candidate}")
-    execute_process(COMMAND "${candidate}" -c "import matplotlib"
-                    RESULT_VARIABLE has_matplotlib OUTPUT_QUIET ERROR_QUIET)
-    if(has_matplotlib EQUAL 0)
-      set(TSS_PLOT_PYTHON "${candidate}")
-    endif()
-  endif()
-endforeach()
-if(TSS_PLOT_PYTHON)
-  add_test(NAME PlotRun COMMAND "${TSS_PLOT_PYTHON}" -m unittest -v test_plot_run
-           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(PlotRun PROPERTIES
-    ENVIRONMENT "TSS_INVERSE_EXE=$<TARGET_FILE:tss_inverse_app>;MPLBACKEND=Agg")
-else()
-  # Fail loudly rather than skip: the setup command installs matplotlib.
-  add_test(NAME PlotRun COMMAND ${CMAKE_COMMAND} -E echo
-           "no python3 with matplotlib: run scripts/setup")
-  set_tests_properties(PlotRun PROPERTIES WILL_FAIL ON)
-endif()

@@ -1,20 +1,20 @@
 #!/usr/bin/env bash
 # Regenerates the README's figures in docs/figures: the hurdle-hop (tss and lo overlaid), the
 # sideslip-constrained slalom (tss) and the hurdle-hop beyond the collective in hold mode,
-# from the release build.
+# from the release build, drawn by the package's plot module in .venv (scripts/setup); and the
+# hurdle-hop envelope study (examples/agility).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 exe=build/release/apps/tss_inverse/tss_inverse
-python=/usr/bin/python3  # Debian's, which has python3-matplotlib (scripts/setup)
-[ -x "$python" ] || python=python3
+python=.venv/bin/python  # the package's environment (scripts/setup)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$exe" data/maneuvers/hurdle_hop.yaml --method tss -o "$work/hop_tss.csv" --quiet
 "$exe" data/maneuvers/hurdle_hop.yaml --method lo -o "$work/hop_lo.csv" --quiet
 "$exe" data/maneuvers/slalom_sideslip.yaml -o "$work/slalom_tss.csv" --quiet
-"$python" tools/plot_run.py "$work/hop_tss.csv" "$work/hop_lo.csv" --label tss --label lo \
+"$python" -m tss_inverse.plot "$work/hop_tss.csv" "$work/hop_lo.csv" --label tss --label lo \
   --name hurdle_hop -o docs/figures
-"$python" tools/plot_run.py "$work/slalom_tss.csv" --label tss --name slalom -o docs/figures
+"$python" -m tss_inverse.plot "$work/slalom_tss.csv" --label tss --name slalom -o docs/figures
 # The hurdle-hop beyond the collective, held at the limits (README, actuator limits): with
 # position limits only (the figure), and with the model file's rate limits (numbers only).
 "$exe" examples/saturation/hurdle_hop_60m_10s_position_limits.yaml -o "$work/hop_held.csv" \
@@ -23,13 +23,12 @@ trap 'rm -rf "$work"' EXIT
   --report "$work/hop_held_rates.json" --quiet
 "$exe" examples/saturation/side_step_slow_cyclic.yaml -o "$work/side_step_held.csv" \
   --report "$work/side_step_held.json" --quiet
-"$python" tools/plot_run.py "$work/hop_held.csv" --label "tss, hold" --name hurdle_hop_held \
+"$python" -m tss_inverse.plot "$work/hop_held.csv" --label "tss, hold" --name hurdle_hop_held \
   -o docs/figures
 # The figures the README quotes about these plots.
 "$python" - "$work" <<'PY'
 import sys
-sys.path.insert(0, "tools")
-import plot_run
+from tss_inverse import plot as plot_run
 d = sys.argv[1]
 tss, lo = plot_run.load_run(f"{d}/hop_tss.csv"), plot_run.load_run(f"{d}/hop_lo.csv")
 slalom = plot_run.load_run(f"{d}/slalom_tss.csv")
@@ -57,3 +56,4 @@ print(f"slalom: bank {min(slalom['phi_deg']):.1f} to {max(slalom['phi_deg']):.1f
       f"altitude error {worst(slalom['R_D'], slalom['R_D_des']):.3f} m")
 PY
 "$python" tools/plot_trim_validation.py -o docs/figures  # the nonlinear Bo-105 trim
+"$python" examples/agility/envelope.py  # the hurdle-hop envelope (README, Python package)

@@ -17,6 +17,7 @@
 #include "tss/trajectory/expression_function.hpp"
 #include "tss/trajectory/maneuvers.hpp"
 #include "yaml_fields.hpp"
+#include "yaml_overrides.hpp"
 
 namespace tss::io {
 
@@ -417,10 +418,9 @@ void parse_solver_section(const Context& c, const YAML::Node& s, Maneuver& m) {
 
 namespace {
 
-Maneuver parse_maneuver_document(const std::string& yaml_text, const std::string& file_label,
+Maneuver parse_maneuver_document(const YAML::Node& root, const std::string& file_label,
                                  const std::string& base_directory) {
   const Context c{detail::FieldReader{file_label}, base_directory};
-  const YAML::Node root = detail::load_document(yaml_text, file_label);
   c.r.reject_unknown_keys(root, {"name", "model", "trajectory", "constraint", "solver", "output"},
                           "");
 
@@ -542,8 +542,58 @@ Maneuver parse_maneuver_document(const std::string& yaml_text, const std::string
 
 Maneuver parse_maneuver(const std::string& yaml_text, const std::string& file_label,
                         const std::string& base_directory) {
-  return detail::with_yaml_errors_located(
-      file_label, [&] { return parse_maneuver_document(yaml_text, file_label, base_directory); });
+  return detail::with_yaml_errors_located(file_label, [&] {
+    return parse_maneuver_document(detail::load_document(yaml_text, file_label), file_label,
+                                   base_directory);
+  });
+}
+
+namespace {
+// The document with the first `count` overrides applied; an override that cannot be applied
+// is an InputError naming it.
+YAML::Node document_with_overrides(const std::string& yaml_text, const std::string& file_label,
+                                   const std::vector<Override>& overrides, std::size_t count) {
+  YAML::Node root = detail::load_document(yaml_text, file_label);
+  for (std::size_t i = 0; i < count; ++i) {
+    try {
+      detail::set_dotted_key(root, overrides[i].key, overrides[i].value_yaml);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(file_label, 0, override_text(overrides[i]) + ": " + e.what());
+    }
+  }
+  return root;
+}
+}  // namespace
+
+std::string override_text(const Override& o) { return "override " + o.key + "=" + o.value_yaml; }
+
+Maneuver parse_maneuver(const std::string& yaml_text, const std::string& file_label,
+                        const std::string& base_directory, const std::vector<Override>& overrides) {
+  auto parse_with = [&](std::size_t count) {
+    return detail::with_yaml_errors_located(file_label, [&] {
+      return parse_maneuver_document(
+          document_with_overrides(yaml_text, file_label, overrides, count), file_label,
+          base_directory);
+    });
+  };
+  if (overrides.empty()) return parse_with(0);
+  try {
+    return parse_with(overrides.size());
+  } catch (const InputError&) {
+    // Which override made it fail? The file alone reports its own error at its own line;
+    // otherwise the first override whose addition fails is named (an overridden node has no
+    // line in the file).
+    parse_with(0);
+    for (std::size_t k = 1; k <= overrides.size(); ++k) {
+      try {
+        parse_with(k);
+      } catch (const InputError& e) {
+        if (e.message().rfind("override ", 0) == 0) throw;
+        throw InputError(file_label, 0, override_text(overrides[k - 1]) + ": " + e.message());
+      }
+    }
+    throw;  // not reached: the parse with every override failed
+  }
 }
 
 Maneuver load_maneuver_file(const std::string& path) {

@@ -36,37 +36,40 @@ nlohmann::json number_or_null(double v) {
 
 }  // namespace
 
-// One CSV row: values in column order, each with the digits its column needs.
-class CsvRow {
- public:
-  CsvRow& add(double value, int digits = 6) {
-    char cell[48];
-    std::snprintf(cell, sizeof cell, "%s%.*f", text_.empty() ? "" : ",", digits, value);
-    text_ += cell;
-    return *this;
-  }
-  const std::string& text() const { return text_; }
-
- private:
-  std::string text_;
-};
-
-void write_csv(const std::string& path, const RunDescription& run) {
+RunTable run_table(const RunDescription& run) {
   using namespace tss::core;
-  std::ofstream out = open_for_writing(path);
   const auto& r = *run.result;
   const auto& lim = *run.limits;
-  out << "t,R_N,R_E,R_D,R_N_des,R_E_des,R_D_des,V,beta_deg,phi_deg,theta_deg,psi_deg,"
-         "p_deg_s,q_deg_s,r_deg_s,delta_A,delta_B,delta_C,delta_P,"
-         "delta_A_frac,delta_B_frac,delta_C_frac,delta_P_frac,"
-         "phi_cmd_deg,theta_cmd_deg,psi_cmd_deg,delta_A_bar,delta_B_bar,delta_P_bar,"
-         "position_error_m,delta_A_bar_frac,delta_B_bar_frac,delta_P_bar_frac,"
-         "delta_A_sat,delta_B_sat,delta_C_sat,delta_P_sat";
-  // A model's internal states (none for the linear-aero models) are appended after the
-  // contract's columns, so files of 12-state models keep the original layout.
-  for (int i = 0; i < r.flown.internal_size; ++i) out << ",x_internal_" << i;
-  out << '\n';
-  constexpr int kControlDigits = 8;
+  RunTable table;
+  // Decimals the CSV writes: controls need more than the default 6.
+  constexpr int kPlain = 6, kControlDigits = 8, kFlag = 0, kInternalDigits = 9;
+  auto column = [&](const std::string& name, int digits) {
+    table.columns.push_back(name);
+    table.digits.push_back(digits);
+  };
+  for (const char* name :
+       {"t", "R_N", "R_E", "R_D", "R_N_des", "R_E_des", "R_D_des", "V", "beta_deg", "phi_deg",
+        "theta_deg", "psi_deg", "p_deg_s", "q_deg_s", "r_deg_s"})
+    column(name, kPlain);
+  for (const char* name : {"delta_A", "delta_B", "delta_C", "delta_P"})
+    column(name, kControlDigits);
+  for (const char* name : {"delta_A_frac", "delta_B_frac", "delta_C_frac", "delta_P_frac",
+                           "phi_cmd_deg", "theta_cmd_deg", "psi_cmd_deg"})
+    column(name, kPlain);
+  for (const char* name : {"delta_A_bar", "delta_B_bar", "delta_P_bar"})
+    column(name, kControlDigits);
+  for (const char* name :
+       {"position_error_m", "delta_A_bar_frac", "delta_B_bar_frac", "delta_P_bar_frac"})
+    column(name, kPlain);
+  for (const char* name : {"delta_A_sat", "delta_B_sat", "delta_C_sat", "delta_P_sat"})
+    column(name, kFlag);
+  // A model's internal states (none for the linear-aero models) come after the contract's
+  // columns, so files of 12-state models keep the original layout.
+  for (int i = 0; i < r.flown.internal_size; ++i)
+    column("x_internal_" + std::to_string(i), kInternalDigits);
+
+  table.values.reserve(r.flown.time_s.size() * table.columns.size());
+  auto add = [&](double v) { table.values.push_back(v); };
   for (std::size_t k = 0; k < r.flown.time_s.size(); ++k) {
     const double t = r.flown.time_s[k];
     const State& x = r.flown.state[k];
@@ -81,29 +84,52 @@ void write_csv(const std::string& path, const RunDescription& run) {
                  r.slow.empty() ? 0 : r.slow.size() - 1);
     const Vector3<double> bar =
         r.slow.empty() ? Vector3<double>::Constant(NAN) : r.slow[slow_index].fast_controls_bar;
-    CsvRow row;
-    row.add(t).add(x(kRN)).add(x(kRE)).add(x(kRD));
-    row.add(des.position(0)).add(des.position(1)).add(des.position(2));
-    row.add(velocity_I(x).norm()).add(rad_to_deg(model::sideslip_rad(x)));
-    for (int i : {kPhi, kTheta, kPsi, kP, kQ, kR}) row.add(rad_to_deg(x(i)));
-    for (int c = 0; c < kControlSize; ++c) row.add(u(c), kControlDigits);
-    for (int c = 0; c < kControlSize; ++c) row.add(lim.fraction(c, u(c)));
-    for (int i = 1; i <= 3; ++i) row.add(rad_to_deg(cmd(i)));
-    for (int i = 0; i < 3; ++i) row.add(bar(i), kControlDigits);
-    row.add((position_I(x) - des.position).norm());
-    row.add(lim.fraction(kDeltaA, bar(0)))
-        .add(lim.fraction(kDeltaB, bar(1)))
-        .add(lim.fraction(kDeltaP, bar(2)));
+    add(t);
+    for (int i : {kRN, kRE, kRD}) add(x(i));
+    for (int i = 0; i < 3; ++i) add(des.position(i));
+    add(velocity_I(x).norm());
+    add(rad_to_deg(model::sideslip_rad(x)));
+    for (int i : {kPhi, kTheta, kPsi, kP, kQ, kR}) add(rad_to_deg(x(i)));
+    for (int c = 0; c < kControlSize; ++c) add(u(c));
+    for (int c = 0; c < kControlSize; ++c) add(lim.fraction(c, u(c)));
+    for (int i = 1; i <= 3; ++i) add(rad_to_deg(cmd(i)));
+    for (int i = 0; i < 3; ++i) add(bar(i));
+    add((position_I(x) - des.position).norm());
+    add(lim.fraction(kDeltaA, bar(0)));
+    add(lim.fraction(kDeltaB, bar(1)));
+    add(lim.fraction(kDeltaP, bar(2)));
     // Held at a limit over the control step this row's control is applied on.
     const double t_applied = k + 1 < r.flown.time_s.size() || k == 0 ? t : r.flown.time_s[k - 1];
-    for (int c = 0; c < kControlSize; ++c) row.add(held_at(r, c, t_applied) ? 1.0 : 0.0, 0);
-    for (int i = 0; i < r.flown.internal_size; ++i) row.add(r.flown.internal(k, i), 9);
-    out << row.text() << '\n';
+    for (int c = 0; c < kControlSize; ++c) add(held_at(r, c, t_applied) ? 1.0 : 0.0);
+    for (int i = 0; i < r.flown.internal_size; ++i) add(r.flown.internal(k, i));
   }
+  return table;
+}
+
+void write_csv(std::ostream& out, const RunTable& table) {
+  const std::size_t cols = table.columns.size();
+  for (std::size_t j = 0; j < cols; ++j) out << (j ? "," : "") << table.columns[j];
+  out << '\n';
+  std::string line;
+  for (std::size_t k = 0; k < table.rows(); ++k) {
+    line.clear();
+    for (std::size_t j = 0; j < cols; ++j) {
+      char cell[48];
+      std::snprintf(cell, sizeof cell, "%s%.*f", j ? "," : "", table.digits[j],
+                    table.values[k * cols + j]);
+      line += cell;
+    }
+    out << line << '\n';
+  }
+}
+
+void write_csv(const std::string& path, const RunDescription& run) {
+  std::ofstream out = open_for_writing(path);
+  write_csv(out, run_table(run));
   if (!out) throw std::runtime_error("error while writing '" + path + "'");
 }
 
-void write_report(const std::string& path, const RunDescription& run) {
+std::string report_json(const RunDescription& run) {
   const auto& r = *run.result;
   const auto& m = r.metrics;
   const auto& s = r.stats;
@@ -157,8 +183,12 @@ void write_report(const std::string& path, const RunDescription& run) {
   j["duration_s"] = run.maneuver->trajectory->duration_s();
   j["verification_ok"] = r.verification.ok;
   j["verification_message"] = r.verification.message;
+  return j.dump(2) + "\n";
+}
+
+void write_report(const std::string& path, const RunDescription& run) {
   std::ofstream out = open_for_writing(path);
-  out << j.dump(2) << "\n";
+  out << report_json(run);
   if (!out) throw std::runtime_error("error while writing '" + path + "'");
 }
 

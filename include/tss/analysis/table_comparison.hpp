@@ -4,7 +4,6 @@
 // paired by the assignment of model to published eigenvalues with the least total distance
 // and named from the published eigenvector, so a model whose modes moved past each other
 // would show up as large errors, not as a silent relabelling.
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
 #include <complex>
@@ -14,6 +13,7 @@
 
 #include "tss/model/body_axis_linearization.hpp"
 #include "tss/model/helisim_table.hpp"
+#include "tss/numerics/eigenvalues.hpp"
 
 namespace tss::analysis {
 
@@ -95,10 +95,9 @@ inline std::string mode_name(const std::complex<double>& s,
 // Eigenvalues of both matrices, paired with the least total distance (8! assignments).
 inline std::vector<ModeCheck> compare_modes(const model::helisim::TableA& model_A,
                                             const model::helisim::TableA& published_A) {
-  const Eigen::EigenSolver<model::helisim::TableA> model_eig(model_A, false);
-  const Eigen::EigenSolver<model::helisim::TableA> published_eig(published_A, true);
-  const auto mv = model_eig.eigenvalues();
-  const auto pv = published_eig.eigenvalues();
+  const Eigen::VectorXcd mv = numerics::eigenvalues_of(model_A);
+  const numerics::EigenDecomposition published_eig = numerics::eigen_decomposition(published_A);
+  const Eigen::VectorXcd& pv = published_eig.values;
   std::array<int, 8> order, best;
   std::iota(order.begin(), order.end(), 0);
   double best_cost = 1e300;
@@ -113,8 +112,7 @@ inline std::vector<ModeCheck> compare_modes(const model::helisim::TableA& model_
   std::vector<ModeCheck> modes;
   for (int i = 0; i < 8; ++i) {
     if (pv(i).imag() < -1e-3) continue;  // one of each conjugate pair
-    modes.push_back(
-        {detail::mode_name(pv(i), published_eig.eigenvectors().col(i)), mv(best[i]), pv(i)});
+    modes.push_back({detail::mode_name(pv(i), published_eig.vectors.col(i)), mv(best[i]), pv(i)});
   }
   std::sort(modes.begin(), modes.end(), [](const ModeCheck& a, const ModeCheck& b) {
     return std::abs(a.published) > std::abs(b.published);

@@ -4,6 +4,7 @@
 // problem.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tss/inverse/solve_options.hpp"
 #include "tss/io/any_model.hpp"
@@ -43,6 +44,20 @@ AnyModel make_any_model(const Maneuver& m);
 Maneuver load_maneuver_file(const std::string& path);
 Maneuver parse_maneuver(const std::string& yaml_text, const std::string& file_label,
                         const std::string& base_directory);
+
+// One field of a maneuver set from outside the file (the Python package, sweeps): a dotted
+// key ("trajectory.height", "solver.method") and its value as YAML text ("30", "lo",
+// "[1, 2]"). The value is checked exactly as if the file said it.
+struct Override {
+  std::string key;
+  std::string value_yaml;
+};
+std::string override_text(const Override& o);  // "override KEY=VALUE", as errors name it
+// The maneuver with the overrides applied in order. A problem in the file itself is reported
+// at its line as without overrides; a problem an override brings is an InputError at line 0
+// whose message starts with override_text(o).
+Maneuver parse_maneuver(const std::string& yaml_text, const std::string& file_label,
+                        const std::string& base_directory, const std::vector<Override>& overrides);
 
 using inverse::to_string;
 

@@ -1,7 +1,9 @@
 #pragma once
 // Writing a run: the CSV of the contract (one row per forward-simulation sample) and the
 // JSON report (docs/maneuver-format.md).
+#include <ostream>
 #include <string>
+#include <vector>
 
 #include "tss/inverse/result.hpp"
 #include "tss/io/maneuver_file.hpp"
@@ -16,6 +18,17 @@ struct RunDescription {
   const inverse::InverseResult* result;
   double cpu_seconds_total;  // everything the command spent on the solve
 };
+
+// The CSV's columns and values (full precision), one row per forward-simulation sample.
+struct RunTable {
+  std::vector<std::string> columns;
+  std::vector<int> digits;     // decimals the CSV writes each column with
+  std::vector<double> values;  // row-major, rows() x columns.size()
+  std::size_t rows() const { return columns.empty() ? 0 : values.size() / columns.size(); }
+};
+RunTable run_table(const RunDescription& run);
+void write_csv(std::ostream& out, const RunTable& table);
+std::string report_json(const RunDescription& run);  // the JSON report, as written
 
 // Throw std::runtime_error when the file cannot be written.
 void write_csv(const std::string& path, const RunDescription& run);

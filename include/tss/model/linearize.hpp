@@ -6,6 +6,7 @@
 
 #include "tss/core/state.hpp"
 #include "tss/model/model_concept.hpp"
+#include "tss/numerics/eigenvalues.hpp"
 
 namespace tss::model {
 
@@ -39,9 +40,10 @@ BasicLinearization<Model::kStateSize> linearize(const Model& model, const StateO
   return lin;
 }
 
+// The dynamic-size solver compiled once (numerics/eigenvalues.hpp), returned at A's size.
 template <typename Matrix>
 Eigen::Matrix<std::complex<double>, Matrix::RowsAtCompileTime, 1> eigenvalues(const Matrix& A) {
-  return Eigen::EigenSolver<Matrix>(A, false).eigenvalues();
+  return numerics::eigenvalues_of(A);
 }
 
 }  // namespace tss::model

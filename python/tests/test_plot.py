@@ -1,4 +1,4 @@
-"""Tests of tools/plot_run.py on runs the command itself writes (run by CTest).
+"""Tests of tss_inverse.plot (python -m tss_inverse.plot) on runs the command itself writes.
 
 The figures must show what the CSV holds: each checked line's data is compared with the CSV
 column it claims to draw, and malformed CSVs must fail with exit 2 and the file and line.
@@ -13,12 +13,13 @@ import tempfile
 import unittest
 import xml.etree.ElementTree as ElementTree
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "tools"))
-import plot_run  # noqa: E402
+from tss_inverse import plot as plot_run
+from tss_inverse._paths import COMMAND
 
-EXE = os.environ["TSS_INVERSE_EXE"]
-HOP = os.path.join(HERE, "..", "data", "maneuvers", "hurdle_hop.yaml")
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.join(HERE, "..", "..")
+EXE = str(COMMAND)
+HOP = os.path.join(ROOT, "data", "maneuvers", "hurdle_hop.yaml")
 
 
 def same(xs, ys):
@@ -61,7 +62,7 @@ class PlotRun(unittest.TestCase):
                 self.assertTrue(same(list(dashed[0].get_ydata()), self.tss[slow_column]))
 
     def test_held_spans_are_shaded_where_the_sat_columns_say(self):
-        hop = os.path.join(HERE, "..", "examples", "saturation", "hurdle_hop_60m_10s.yaml")
+        hop = os.path.join(ROOT, "examples", "saturation", "hurdle_hop_60m_10s.yaml")
         path = os.path.join(self.dir, "held.csv")
         subprocess.run([EXE, hop, "-o", path, "--quiet"], check=True)
         run = plot_run.load_run(path)
@@ -133,6 +134,13 @@ class PlotRun(unittest.TestCase):
         cells = second.strip().split(",")
         cells[names.index("V")] = "fast"
         self.check_error(header + first + ",".join(cells) + "\n", "3: column V: not a number")
+
+    def test_module_runs_as_a_command_in_the_package_environment(self):
+        out = os.path.join(self.dir, "module")
+        done = subprocess.run([sys.executable, "-m", "tss_inverse.plot", self.tss_csv, "-o", out],
+                              capture_output=True, text=True, check=False)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertTrue(os.path.exists(os.path.join(out, "tss_controls.png")))
 
     def test_unreadable_file_exits_2(self):
         err = io.StringIO()

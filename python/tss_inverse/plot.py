@@ -1,15 +1,15 @@
-#!/usr/bin/env python3
 """Figures of one or two tss_inverse runs, in the arrangement of the paper's Figs. 2-11.
 
-    tools/plot_run.py RUN.csv [OTHER.csv] [-o DIR] [--label NAME ...] [--name STEM]
+    python -m tss_inverse.plot RUN.csv [OTHER.csv] [-o DIR] [--label NAME ...] [--name STEM]
 
 Writes DIR/STEM_controls.{png,svg} (the four controls as fractions of full range, with the
 slow-timescale values of the cyclic and pedals where the run has them, and the spans a
 control was held at a limit shaded, from the delta_X_sat columns of solver.saturation: hold) and
 DIR/STEM_states.{png,svg} (speed, Euler angles against the attitude commands, altitude and
 ground track against the desired path). With two CSVs (say tss and lo) both
-runs are overlaid; the desired path is the first run's. Needs matplotlib (Debian's
-python3-matplotlib, installed by scripts/setup). Exit 2 on an unreadable or malformed CSV.
+runs are overlaid; the desired path is the first run's. Runs in the package's environment
+(.venv, made by scripts/setup), whatever python3 comes first on PATH. Exit 2 on an
+unreadable or malformed CSV.
 """
 import argparse
 import csv
@@ -171,6 +171,28 @@ def make_figures(runs, labels):
     return {"controls": controls_figure(runs, labels), "states": states_figure(runs, labels)}
 
 
+def plot_runs(csv_paths, out_dir=".", labels=None, name=None):
+    """Draws the figures of one or two run CSVs into out_dir; returns the files written.
+    Raises CsvError on an unreadable or malformed CSV."""
+    if len(csv_paths) > len(RUN_COLOURS):
+        raise ValueError(f"at most {len(RUN_COLOURS)} runs")
+    labels = labels or [os.path.splitext(os.path.basename(p))[0] for p in csv_paths]
+    if len(labels) != len(csv_paths):
+        raise ValueError("give one label per CSV")
+    runs = [load_run(p) for p in csv_paths]
+    stem = name or os.path.splitext(os.path.basename(csv_paths[0]))[0]
+    os.makedirs(out_dir, exist_ok=True)
+    written = []
+    for kind, fig in make_figures(runs, labels).items():
+        for ext in ("png", "svg"):
+            path = os.path.join(out_dir, f"{stem}_{kind}.{ext}")
+            # No date in the SVG, so regenerated figures only differ when the run does.
+            fig.savefig(path, dpi=110, metadata={"Date": None} if ext == "svg" else None)
+            written.append(path)
+        plt.close(fig)
+    return written
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("csv", nargs="+", help="one or two run CSVs written by tss_inverse")
@@ -184,19 +206,12 @@ def main(argv=None):
     if len(labels) != len(args.csv):
         parser.error("give one --label per CSV")
     try:
-        runs = [load_run(p) for p in args.csv]
+        written = plot_runs(args.csv, args.output_dir, labels, args.name)
     except CsvError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    stem = args.name or os.path.splitext(os.path.basename(args.csv[0]))[0]
-    os.makedirs(args.output_dir, exist_ok=True)
-    for kind, fig in make_figures(runs, labels).items():
-        for ext in ("png", "svg"):
-            path = os.path.join(args.output_dir, f"{stem}_{kind}.{ext}")
-            # No date in the SVG, so regenerated figures only differ when the run does.
-            fig.savefig(path, dpi=110, metadata={"Date": None} if ext == "svg" else None)
-            print(f"wrote {path}")
-        plt.close(fig)
+    for path in written:
+        print(f"wrote {path}")
     return 0
 
 

@@ -1,0 +1,140 @@
+// tss_inverse._core: the compiled part of the Python package. It parses and solves through
+// the C++ library with the GIL released and hands the CSV, the report and the arrays to
+// Python; everything else of the package is Python (python/tss_inverse).
+#include <nanobind/nanobind.h>
+#include <nanobind/ndarray.h>
+#include <nanobind/stl/pair.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/unique_ptr.h>
+#include <nanobind/stl/vector.h>
+
+#include <chrono>
+#include <memory>
+#include <sstream>
+#include <utility>
+
+#include "run.hpp"
+#include "tss/inverse/summary.hpp"
+#include "tss/io/model_file.hpp"
+
+namespace nb = nanobind;
+using tss::python::Run;
+
+namespace {
+
+using Matrix = nb::ndarray<nb::numpy, double, nb::ndim<2>>;
+
+// A row-major rows x cols numpy array that owns `values`.
+Matrix to_numpy(std::vector<double> values, std::size_t rows, std::size_t cols) {
+  auto* owned = new std::vector<double>(std::move(values));
+  nb::capsule owner(owned, [](void* p) noexcept { delete static_cast<std::vector<double>*>(p); });
+  return Matrix(owned->data(), {rows, cols}, owner);
+}
+
+std::vector<tss::io::Override> to_overrides(
+    const std::vector<std::pair<std::string, std::string>>& pairs) {
+  std::vector<tss::io::Override> overrides;
+  for (const auto& [key, value] : pairs) overrides.push_back({key, value});
+  return overrides;
+}
+
+std::unique_ptr<Run> solve(const std::string& text, const std::string& label,
+                           const std::string& base_directory,
+                           const std::vector<std::pair<std::string, std::string>>& overrides) {
+  return std::make_unique<Run>(
+      tss::python::solve_maneuver(text, label, base_directory, to_overrides(overrides)));
+}
+
+// The C++ path of solve() timed in C++ alone, n times: the reference of the overhead benchmark.
+double cpp_solve_seconds(const std::string& text, const std::string& label,
+                         const std::string& base_directory, int repetitions) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < repetitions; ++i)
+    tss::python::solve_maneuver(text, label, base_directory, {});
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+nb::tuple table(const Run& run) {
+  tss::io::RunTable t = tss::io::run_table(run.description());
+  const std::size_t rows = t.rows(), cols = t.columns.size();
+  return nb::make_tuple(t.columns, to_numpy(std::move(t.values), rows, cols));
+}
+
+Matrix states(const Run& run) {
+  const auto& flown = run.result.flown;
+  std::vector<double> values;
+  values.reserve(flown.state.size() * tss::core::kStateSize);
+  for (const auto& x : flown.state)
+    for (int i = 0; i < tss::core::kStateSize; ++i) values.push_back(x(i));
+  return to_numpy(std::move(values), flown.state.size(), tss::core::kStateSize);
+}
+
+Matrix model_states(const Run& run) {
+  const auto& flown = run.result.flown;
+  const std::size_t rows = flown.time_s.size(),
+                    cols = static_cast<std::size_t>(flown.internal_size);
+  std::vector<double> values;
+  values.reserve(rows * cols);
+  for (std::size_t k = 0; k < rows; ++k)
+    for (std::size_t i = 0; i < cols; ++i) values.push_back(flown.internal(k, static_cast<int>(i)));
+  return to_numpy(std::move(values), rows, cols);
+}
+
+std::string csv_text(const Run& run) {
+  std::ostringstream out;
+  tss::io::write_csv(out, tss::io::run_table(run.description()));
+  return out.str();
+}
+
+}  // namespace
+
+NB_MODULE(_core, m) {
+  m.doc() = "Compiled core of tss_inverse (use the tss_inverse package, not this module)";
+  m.def("set_data_directory", &tss::io::set_data_directory, nb::arg("directory"),
+        "Where the shipped models are (the package's data/).");
+  m.def("solve", &solve, nb::arg("text"), nb::arg("label"), nb::arg("base_directory"),
+        nb::arg("overrides"), nb::call_guard<nb::gil_scoped_release>(),
+        "Parse a maneuver (YAML text) with (key, YAML value) overrides and solve it.");
+  m.def(
+      "check",
+      [](const std::string& text, const std::string& label, const std::string& base_directory,
+         const std::vector<std::pair<std::string, std::string>>& overrides) {
+        tss::python::parse_or_throw(text, label, base_directory, to_overrides(overrides));
+      },
+      nb::arg("text"), nb::arg("label"), nb::arg("base_directory"), nb::arg("overrides"),
+      nb::call_guard<nb::gil_scoped_release>(),
+      "Parse a maneuver with overrides without solving it (ValueError on bad input).");
+  m.def("cpp_solve_seconds", &cpp_solve_seconds, nb::arg("text"), nb::arg("label"),
+        nb::arg("base_directory"), nb::arg("repetitions"), nb::call_guard<nb::gil_scoped_release>(),
+        "Wall time of `repetitions` parses and solves in C++ alone (benchmark reference).");
+
+  nb::class_<Run>(m, "Run")
+      .def_prop_ro("ok", [](const Run& r) { return r.result.ok(); })
+      .def_prop_ro("flown", [](const Run& r) { return r.flown; })
+      .def_prop_ro("status",
+                   [](const Run& r) { return std::string(tss::inverse::status_name(r.result)); })
+      .def_prop_ro("message", [](const Run& r) { return r.result.message; })
+      .def_prop_ro("name", [](const Run& r) { return r.maneuver.name; })
+      .def_prop_ro("stem", [](const Run& r) { return r.maneuver.stem; })
+      .def_prop_ro("csv_path", [](const Run& r) { return r.maneuver.csv_path; })
+      .def_prop_ro("model_name", [](const Run& r) { return r.model_name; })
+      .def_prop_ro("end_time_s", [](const Run& r) { return r.result.end_time_s; })
+      .def_prop_ro("cpu_seconds", [](const Run& r) { return r.cpu_seconds; })
+      .def_prop_ro("smallest_control_margin", &tss::python::smallest_control_margin)
+      .def_prop_ro("initial_trim_controls",
+                   [](const Run& r) {
+                     const auto& u = r.result.initial_trim.control;
+                     return std::vector<double>(u.data(), u.data() + u.size());
+                   })
+      .def_prop_ro("initial_trim_state",
+                   [](const Run& r) {
+                     const auto& x = r.result.initial_trim.state;
+                     return std::vector<double>(x.data(), x.data() + x.size());
+                   })
+      .def("table", &table, "(column names, rows x columns array): the CSV's values")
+      .def("states", &states, "the 12 rigid-body states per sample (SI units, rad)")
+      .def("model_states", &model_states, "the model's internal states per sample")
+      .def("csv_text", &csv_text, nb::call_guard<nb::gil_scoped_release>())
+      .def("report_json", [](const Run& r) { return tss::io::report_json(r.description()); })
+      .def("summary_line", [](const Run& r) { return tss::io::summary_line(r.description()); });
+}

@@ -1,0 +1,67 @@
+#include "run.hpp"
+
+#include <time.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "tss/inverse/compiled_models.hpp"
+#include "tss/io/input_error.hpp"
+
+namespace tss::python {
+
+namespace {
+// CPU time of the calling thread: with solves on several threads, the process clock would
+// count them all.
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+}  // namespace
+
+io::Maneuver parse_or_throw(const std::string& yaml_text, const std::string& file_label,
+                            const std::string& base_directory,
+                            const std::vector<io::Override>& overrides) {
+  try {
+    return io::parse_maneuver(yaml_text, file_label, base_directory, overrides);
+  } catch (const io::InputError& e) {
+    throw std::invalid_argument(std::string("error: ") + e.what());
+  }
+}
+
+Run solve_maneuver(const std::string& yaml_text, const std::string& file_label,
+                   const std::string& base_directory, const std::vector<io::Override>& overrides) {
+  Run run;
+  run.maneuver = parse_or_throw(yaml_text, file_label, base_directory, overrides);
+  const double t0 = thread_cpu_seconds();
+  const io::AnyModel model = io::make_any_model(run.maneuver);
+  run.model_name = io::model_name(model);
+  run.limits = io::model_limits(model);
+  run.result = std::visit(
+      [&](const auto& flown) {
+        return inverse::solve(flown, *run.maneuver.trajectory, run.maneuver.constraint,
+                              run.maneuver.solver);
+      },
+      model);
+  run.cpu_seconds = thread_cpu_seconds() - t0;
+  const auto status = run.result.status;
+  if (status == core::SolverStatus::kInvalidInput) {
+    throw std::invalid_argument("error: " + file_label + ": " + run.result.message);
+  }
+  run.flown = status != core::SolverStatus::kTrimFailed && status != core::SolverStatus::kAborted;
+  return run;
+}
+
+double smallest_control_margin(const Run& run) {
+  double margin = 0.5;
+  for (const core::Control& u : run.result.flown.control) {
+    for (int i = 0; i < core::kControlSize; ++i) {
+      const double unit = (u(i) - run.limits.min(i)) / (run.limits.max(i) - run.limits.min(i));
+      margin = std::min({margin, unit, 1.0 - unit});
+    }
+  }
+  return margin;
+}
+
+}  // namespace tss::python

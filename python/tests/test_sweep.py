@@ -1,0 +1,111 @@
+"""tss_inverse.sweep: threads and a Dask LocalCluster give the same table; rows are the
+single solves' outcomes; saturating cases are rows, bad overrides stop it before it starts."""
+
+import math
+import subprocess
+import sys
+
+import pandas as pd
+import pytest
+
+import tss_inverse
+from conftest import HOP, ROOT
+
+# 8 heights x 6 hop durations = 48 cases, from easy hops to ones beyond the controls' limits
+# (every one a trajectory the 30 m/s speed can contain).
+GRID = {"trajectory.height": [5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0],
+        "trajectory.hop_duration": [10.0, 11.0, 12.0, 14.0, 16.0, 18.0]}
+MEASURED = ["cpu_seconds"]
+
+
+@pytest.fixture(scope="module")
+def threaded():
+    return tss_inverse.sweep(HOP, grid=GRID, threads=2, progress=False)
+
+
+def test_table_has_a_row_per_case_in_grid_order(threaded):
+    assert len(threaded) == 48
+    assert list(threaded.columns[:2]) == ["trajectory.height", "trajectory.hop_duration"]
+    assert threaded["trajectory.height"].tolist()[:7] == [5.0] * 6 + [10.0]
+    assert threaded["trajectory.hop_duration"].tolist()[:7] == GRID["trajectory.hop_duration"] + [10.0]
+    # The grid crosses the envelope: both feasible and saturating hops, none an exception.
+    statuses = set(threaded["status"])
+    assert "ok" in statuses and "saturated" in statuses
+    saturated = threaded[threaded["status"] == "saturated"]
+    assert saturated["saturated_control"].notna().all()
+    assert (saturated["saturation_time_s"] > 0).all()
+
+
+def test_rows_are_the_single_solves(threaded):
+    for index in (0, 20, 47):
+        row = threaded.iloc[index]
+        result = tss_inverse.solve(HOP, {k: row[k] for k in GRID})
+        assert row["status"] == result.status
+        assert row["max_error_m"] == result.report["max_position_error_m"]
+        assert row["rhs_evaluations"] == result.report["rhs_evaluations"]
+        assert row["smallest_control_margin"] == pytest.approx(result.smallest_control_margin)
+        assert row["peak_q_deg_s"] == result.report["peak_rates_deg_s"][1]
+
+
+def test_dask_local_cluster_with_two_processes_gives_the_threads_table(threaded):
+    distributed = pytest.importorskip("dask.distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster, \
+            distributed.Client(cluster) as client:
+        on_dask = tss_inverse.sweep(HOP, grid=GRID, client=client, chunk_size=5, progress=False)
+        workers = client.run(lambda: __import__("os").getpid())
+    assert len(set(workers.values())) == 2
+    pd.testing.assert_frame_equal(on_dask.drop(columns=MEASURED), threaded.drop(columns=MEASURED))
+
+
+def test_explicit_cases_and_common_overrides():
+    table = tss_inverse.sweep(HOP, cases=[{"trajectory.height": 10}, {"solver.method": "lo"}],
+                              overrides={"trajectory.hop_duration": 10.0}, progress=False)
+    assert len(table) == 2
+    assert table["trajectory.hop_duration"].tolist() == [10.0, 10.0]
+    assert math.isnan(table["trajectory.height"].iloc[1]) or table["trajectory.height"].iloc[1] is None
+
+
+@pytest.mark.parametrize("grid, words", [
+    ({"trajectory.heigth": [1, 2]}, ["sweep case 0", "trajectory.heigth", "unknown key"]),
+    ({"trajectory.height": [10, "x"]}, ["sweep case 1", "trajectory.height", "expected a number"]),
+    ({"trajectory.hop_duration": [15, -1]}, ["sweep case 1", "trajectory.hop_duration"]),
+])
+def test_bad_overrides_raise_before_anything_is_solved(grid, words):
+    with pytest.raises(ValueError) as raised:
+        tss_inverse.sweep(HOP, grid=grid, progress=False)
+    for word in words:
+        assert word in str(raised.value)
+
+
+def test_command_line_sweep_writes_csv_and_parquet(tmp_path):
+    sweep_file = tmp_path / "sweep.yaml"
+    sweep_file.write_text(
+        f"maneuver: {HOP}\n"
+        "overrides: {solver.method: tss}\n"
+        "grid:\n"
+        "  trajectory.height: {start: 10, stop: 70, num: 4}\n"
+        "  model.builtin: [bo105, puma]\n")
+    for name in ("table.csv", "table.parquet"):
+        out = tmp_path / name
+        done = subprocess.run([sys.executable, "-m", "tss_inverse", "sweep", str(sweep_file),
+                               "-o", str(out)], capture_output=True, text=True, check=False)
+        assert done.returncode == 0, done.stderr
+        table = pd.read_csv(out) if name.endswith(".csv") else pd.read_parquet(out)
+        assert len(table) == 8
+        assert table["trajectory.height"].tolist()[::2] == [10.0, 30.0, 50.0, 70.0]
+        assert "8 cases" in done.stdout
+    sweep_file.write_text(f"maneuver: {HOP}\ngrid: {{trajectory.heigth: [1]}}\n")
+    done = subprocess.run([sys.executable, "-m", "tss_inverse", "sweep", str(sweep_file)],
+                          capture_output=True, text=True, check=False, cwd=tmp_path)
+    assert done.returncode == 2 and "trajectory.heigth" in done.stderr
+
+
+def test_cases_the_format_refuses_can_be_rows():
+    grid = {"trajectory.height": [10.0, 60.0], "trajectory.hop_duration": [4.0, 18.0]}
+    with pytest.raises(ValueError, match="sweep case 2 .*trajectory.speed"):
+        tss_inverse.sweep(HOP, grid=grid, progress=False)
+    table = tss_inverse.sweep(HOP, grid=grid, invalid="row", progress=False)
+    assert table["status"].tolist() == ["saturated", "ok", "invalid_input", "saturated"]
+    assert "desired speed is smaller" in table["message"].iloc[2]
+    assert math.isnan(table["max_error_m"].iloc[2])

@@ -1,0 +1,115 @@
+"""python -m tss_inverse sweep SWEEP.yaml [--scheduler ADDRESS] [-o table.csv|.parquet]
+
+A sweep file names a maneuver (relative to the sweep file) and its cases:
+
+    maneuver: ../../data/maneuvers/hurdle_hop.yaml
+    overrides: {solver.saturation: stop}       # every case (optional)
+    grid:                                      # or `cases:` a list of override mappings
+      model.builtin: [bo105, lynx, puma]
+      trajectory.height: {start: 5, stop: 100, num: 20}    # or a list of values
+    chunk_size: 50                             # optional
+    invalid: row        # optional: a case the format refuses is a row (default: raise)
+
+Exit 0 when the table is written (whatever the cases' outcomes), 2 on bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from typing import Any
+
+import numpy as np
+import yaml
+
+from .sweep import sweep
+
+
+class SweepFileError(ValueError):
+    pass
+
+
+def _values(key: str, spec: Any) -> list[Any]:
+    if isinstance(spec, dict):
+        unknown = set(spec) - {"start", "stop", "num"}
+        if unknown or not {"start", "stop", "num"} <= set(spec):
+            raise SweepFileError(f"grid.{key}: expected a list or {{start, stop, num}}")
+        return [float(v) for v in np.linspace(spec["start"], spec["stop"], int(spec["num"]))]
+    if isinstance(spec, list):
+        return spec
+    raise SweepFileError(f"grid.{key}: expected a list or {{start, stop, num}}")
+
+
+def load_sweep_file(path: str) -> dict[str, Any]:
+    """The sweep() arguments a sweep file gives."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            spec = yaml.safe_load(f)
+    except OSError as e:
+        raise SweepFileError(f"{path}: cannot read: {e.strerror}") from None
+    except yaml.YAMLError as e:
+        raise SweepFileError(f"{path}: not YAML: {e}") from None
+    if not isinstance(spec, dict):
+        raise SweepFileError(f"{path}: expected a mapping")
+    unknown = set(spec) - {"maneuver", "overrides", "grid", "cases", "chunk_size", "invalid"}
+    if unknown:
+        raise SweepFileError(f"{path}: unknown key(s) {', '.join(sorted(unknown))}")
+    if "maneuver" not in spec:
+        raise SweepFileError(f"{path}: missing required field 'maneuver'")
+    arguments: dict[str, Any] = {
+        "base": os.path.join(os.path.dirname(path), str(spec["maneuver"])),
+        "overrides": spec.get("overrides") or {},
+        "chunk_size": spec.get("chunk_size"),
+        "invalid": spec.get("invalid", "raise"),
+    }
+    if "grid" in spec:
+        if not isinstance(spec["grid"], dict):
+            raise SweepFileError(f"{path}: grid: expected a mapping of dotted keys")
+        arguments["grid"] = {k: _values(k, v) for k, v in spec["grid"].items()}
+    if "cases" in spec:
+        arguments["cases"] = spec["cases"]
+    return arguments
+
+
+def write_table(table, path: str) -> None:
+    if path.endswith(".parquet"):
+        table.to_parquet(path, index=False)
+    else:
+        table.to_csv(path, index=False)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m tss_inverse")
+    commands = parser.add_subparsers(dest="command", required=True)
+    sweep_parser = commands.add_parser("sweep", help="run a parameter sweep file")
+    sweep_parser.add_argument("sweep_file")
+    sweep_parser.add_argument("--scheduler", help="Dask scheduler address (default: local threads)")
+    sweep_parser.add_argument("--threads", type=int, help="local threads (default: one per core)")
+    sweep_parser.add_argument("-o", "--output", help="table.csv or table.parquet "
+                                                     "(default: the sweep file's stem + .csv)")
+    args = parser.parse_args(argv)
+    output = args.output or os.path.splitext(os.path.basename(args.sweep_file))[0] + ".csv"
+    client = None
+    try:
+        arguments = load_sweep_file(args.sweep_file)
+        if args.scheduler:
+            from dask.distributed import Client
+
+            client = Client(args.scheduler)
+        table = sweep(**arguments, client=client, threads=args.threads)
+    except ValueError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    finally:
+        if client is not None:
+            client.close()
+    write_table(table, output)
+    counts = table["status"].value_counts().to_dict()
+    print(f"{len(table)} cases: " + ", ".join(f"{n} {s}" for s, n in counts.items())
+          + f"; wrote {output}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
