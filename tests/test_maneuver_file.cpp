@@ -119,6 +119,12 @@ TEST(ManeuverFile, TableTrajectoryAndItsErrors) {
   EXPECT_NE(error_of("trajectory:\n  kind: table\n  file: nothere.csv\n", dir.string())
                 .find("cannot open"),
             std::string::npos);
+  // A name longer than the system allows (the fuzzer's find: std::filesystem::exists threw).
+  const std::string long_name =
+      "trajectory:\n  kind: table\n  file: " + std::string(300, 'x') + ".csv\n";
+  EXPECT_EQ(error_of(long_name, dir.string()).rfind("m.yaml:3: trajectory.file: cannot open", 0),
+            0u)
+      << error_of(long_name, dir.string());
 }
 
 TEST(ManeuverFile, YamlSyntaxErrorHasLineAndColumn) {

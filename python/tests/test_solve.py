@@ -61,6 +61,11 @@ def test_overrides_are_the_file_edited(command, tmp_path):
                                solver__method="lo")
     result.to_csv(tmp_path / "python.csv")
     assert (tmp_path / "python.csv").read_bytes() == csv.read_bytes()
+    # Dotted keys unpacked as keywords are the same overrides.
+    unpacked = tss_inverse.solve(HOP, **{"trajectory.height": 25, "trajectory.hop_duration": 14.0,
+                                         "solver.method": "lo"})
+    unpacked.to_csv(tmp_path / "unpacked.csv")
+    assert (tmp_path / "unpacked.csv").read_bytes() == csv.read_bytes()
     # A dict of the same shape is the same maneuver.
     from_dict = tss_inverse.solve(document)
     from_dict.to_csv(tmp_path / "dict.csv")

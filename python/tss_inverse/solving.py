@@ -15,9 +15,10 @@ def solve(maneuver: ManeuverSource, overrides: Optional[Mapping[str, Any]] = Non
     """Inverse simulation of a maneuver, as `tss_inverse MANEUVER.yaml` runs it.
 
     maneuver: a path to a maneuver YAML, or a dict of the same shape (docs/maneuver-format.md).
-    overrides: dotted keys and values, {"solver.method": "lo", "trajectory.height": 30}; as
-        keywords, use double underscores for the dots (solver__method="lo"). Applied in order,
-        each checked exactly as if the file said it.
+    overrides: dotted keys and values, {"solver.method": "lo", "trajectory.height": 30}, as a
+        mapping or unpacked as keywords (solve(m, **{"solver.method": "lo"})); a keyword may
+        spell the dots as double underscores (solver__method="lo"). Applied in order, each
+        checked exactly as if the file said it.
 
     Returns a Result whatever the run's outcome (status "saturated", "diverged", ...). Raises
     ValueError for bad input: the command's message ("error: FILE:LINE: field: ...") or, for a

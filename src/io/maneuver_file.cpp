@@ -152,10 +152,15 @@ DesiredTrajectoryPtr expression_trajectory(const Context& c, const YAML::Node& t
 }
 
 // A file the maneuver names, relative to the maneuver's directory; a missing one is reported
-// at the naming line (problems inside it are reported in the file itself).
+// at the naming line (problems inside it are reported in the file itself). The error_code
+// overload: a name the system refuses (longer than NAME_MAX, found by the fuzzer) must be an
+// InputError, not std::filesystem::filesystem_error.
 std::string existing_file(const Context& c, const YAML::Node& node, const std::string& field) {
   const std::string path = (std::filesystem::path(c.base_directory) / node.Scalar()).string();
-  if (!std::filesystem::exists(path)) c.r.fail(node, field + ": cannot open '" + path + "'");
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    c.r.fail(node, field + ": cannot open '" + path + "'" + (ec ? " (" + ec.message() + ")" : ""));
+  }
   return path;
 }
 
