@@ -75,6 +75,7 @@ TEST(CliSaturation, TheImpossibleHopStopsInStopModeAsBefore) {
   EXPECT_EQ(report["saturated_control"], "delta_C");
   EXPECT_TRUE(report["saturation_intervals"].empty());
   EXPECT_EQ(report["held_slow_intervals"], 0);
+  EXPECT_EQ(report["unmet_held_steps"], 0);  // counted in hold mode only
 }
 
 TEST(CliSaturation, TheImpossibleHopInHoldModeRunsToTheEndInsideTheLimits) {
@@ -150,6 +151,11 @@ TEST(CliSaturation, LoAndIntegrationHoldTheSameWayAndReportIt) {
     const auto report = read_json(r.dir / "r.json");
     ASSERT_FALSE(report["saturation_intervals"].empty()) << method;
     EXPECT_EQ(report["saturation_intervals"][0]["problem"], "step");
+    // Steps whose best point in the box missed the path with no control on a bound are
+    // counted, not hidden: lo meets two on this hop (measured), every one a step of the run.
+    const int unmet = report["unmet_held_steps"].get<int>();
+    EXPECT_GE(unmet, method == "lo" ? 1 : 0) << method;
+    EXPECT_LE(unmet, static_cast<int>(csv["t"].size())) << method;
   }
 }
 

@@ -173,6 +173,7 @@ std::string report_json(const RunDescription& run) {
   }
   j["saturation_intervals"] = intervals;
   j["held_slow_intervals"] = r.held_slow_intervals;
+  j["unmet_held_steps"] = r.unmet_held_steps;
   j["recovery_time_s"] = number_or_null(m.recovery_time_s);
   j["saturated_control"] = r.failed_control >= 0
                                ? nlohmann::json(std::string(core::kControlNames[r.failed_control]))

@@ -42,6 +42,9 @@ struct FastResult {
   numerics::BoundSet<3> held{numerics::Bound::kFree, numerics::Bound::kFree,
                              numerics::Bound::kFree};
   std::array<LimitKind, 3> held_kind{};
+  // hold: the box solution missed the tolerance with no control on a bound (an interior local
+  // minimum of the attitude error): flown, counted, not a saturation.
+  bool held_unmet = false;
   bool any_held() const {
     for (auto b : held)
       if (b != numerics::Bound::kFree) return true;
@@ -164,6 +167,7 @@ class FastProblem {
     // the limits (a run in hold mode goes to the end); only a non-finite one fails.
     result.status = held.finite && held.x.allFinite() ? core::SolverStatus::kConverged
                                                       : core::SolverStatus::kNonFinite;
+    result.held_unmet = !held.residual_met && !result.any_held();
     result.violated_control = -1;
     return result;
   }

@@ -11,6 +11,7 @@
 // method. A step whose solution leaves the control limits (position, or rate from the
 // previous step) is reported as saturation (solver.saturation: stop) or replaced by the best
 // controls inside the step's box (hold: box-constrained Gauss-Newton, or SLSQP's bounds).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -46,6 +47,7 @@ class LoSolver {
     numerics::BoundSet<4> bounds{};
     core::Control unconstrained = core::Control::Constant(NAN);
     bool unconstrained_converged = false;
+    bool unmet = false;  // hold: the box's best point missed the tolerance
   };
   static constexpr std::array<bool, core::kControlSize> kAllControls{true, true, true, true};
 
@@ -141,6 +143,7 @@ class LoSolver {
           // As in the fast problem: any finite point of the box is this step's best.
           step.status = held.finite && held.x.allFinite() ? core::SolverStatus::kConverged
                                                           : core::SolverStatus::kNonFinite;
+          step.unmet = !held.residual_met;
         }
       } else {
         // Warm start: the last controls. Stop mode: within the position limits as published
@@ -164,9 +167,17 @@ class LoSolver {
         if (hold && step.u.allFinite() && step.status != core::SolverStatus::kConverged) {
           step.status = core::SolverStatus::kConverged;  // SLSQP's point inside the box
           step.bounds = outcome.bounds;
+          step.unmet =
+              step.residual.template lpNorm<Eigen::Infinity>() > options_.position_tolerance_m;
         }
       }
-      if (step.status == core::SolverStatus::kConverged) record_step_hold(step, u, t, box);
+      if (step.status == core::SolverStatus::kConverged) {
+        record_step_hold(step, u, t, box);
+        const bool on_a_bound =
+            std::any_of(step.bounds.begin(), step.bounds.end(),
+                        [](numerics::Bound b) { return b != numerics::Bound::kFree; });
+        if (step.unmet && !on_a_bound) ++result.unmet_held_steps;
+      }
       if (step.status != core::SolverStatus::kConverged) {
         result.status = step.status;
         result.failure_time_s = t;

@@ -93,6 +93,10 @@ struct InverseResult {
   // hold: slow intervals solved by the held problem (a control on a limit or not: the
   // attitude-rate bound alone also counts).
   int held_slow_intervals = 0;
+  // hold: fast sub-intervals (tss) or steps (lo, integration) whose best point inside the box
+  // still missed the tolerance with no control on a bound: a local minimum of the error inside
+  // the limits, flown as the best found but not a saturation interval (none is recorded).
+  int unmet_held_steps = 0;
   double end_time_s = 0.0;  // how far the controls were computed
 
   Method method = Method::kTss;

@@ -270,6 +270,7 @@ class TssSolver {
         }
         return false;
       }
+      if (fr.held_unmet) ++result.unmet_held_steps;
       for (int j = 0; j < 3; ++j) {
         if (fr.held[j] == numerics::Bound::kFree) continue;
         const int role = kFastRoles[j];
