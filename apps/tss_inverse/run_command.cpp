@@ -113,9 +113,7 @@ int run_command(int argc, char** argv) {
       model);
   progress.finish();
   const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-  if (result.status == core::SolverStatus::kInvalidInput ||
-      result.status == core::SolverStatus::kTrimFailed ||
-      result.status == core::SolverStatus::kAborted) {  // nothing was flown: nothing to write
+  if (!io::was_flown(result)) {  // nothing to write
     std::fprintf(stderr, "error: %s: %s\n", maneuver_path.c_str(), result.message.c_str());
     return result.status == core::SolverStatus::kInvalidInput ? kInvalidInput : kInverseFailed;
   }

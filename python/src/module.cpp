@@ -110,7 +110,7 @@ NB_MODULE(_core, m) {
 
   nb::class_<Run>(m, "Run")
       .def_prop_ro("ok", [](const Run& r) { return r.result.ok(); })
-      .def_prop_ro("flown", [](const Run& r) { return r.flown; })
+      .def_prop_ro("flown", [](const Run& r) { return tss::io::was_flown(r.result); })
       .def_prop_ro("status",
                    [](const Run& r) { return std::string(tss::inverse::status_name(r.result)); })
       .def_prop_ro("message", [](const Run& r) { return r.result.message; })

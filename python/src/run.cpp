@@ -49,7 +49,6 @@ Run solve_maneuver(const std::string& yaml_text, const std::string& file_label,
   if (status == core::SolverStatus::kInvalidInput) {
     throw std::invalid_argument("error: " + file_label + ": " + run.result.message);
   }
-  run.flown = status != core::SolverStatus::kTrimFailed && status != core::SolverStatus::kAborted;
   return run;
 }
 
@@ -57,7 +56,8 @@ double smallest_control_margin(const Run& run) {
   double margin = 0.5;
   for (const core::Control& u : run.result.flown.control) {
     for (int i = 0; i < core::kControlSize; ++i) {
-      const double unit = (u(i) - run.limits.min(i)) / (run.limits.max(i) - run.limits.min(i));
+      const double f = run.limits.fraction(i, u(i));  // -1..1, delta_C 0..1
+      const double unit = i == core::kDeltaC ? f : 0.5 * (f + 1.0);
       margin = std::min({margin, unit, 1.0 - unit});
     }
   }

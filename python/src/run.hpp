@@ -18,7 +18,6 @@ struct Run {
   model::ControlLimits limits;
   inverse::InverseResult result;
   double cpu_seconds = 0.0;  // of the solving thread: parse excluded, as in the command
-  bool flown = false;        // false: invalid model input, trim failed or aborted, no rows
 
   io::RunDescription description() const {
     return {&maneuver, model_name, &limits, &result, cpu_seconds};

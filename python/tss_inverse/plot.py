@@ -181,6 +181,12 @@ def plot_runs(csv_paths, out_dir=".", labels=None, name=None):
         raise ValueError("give one label per CSV")
     runs = [load_run(p) for p in csv_paths]
     stem = name or os.path.splitext(os.path.basename(csv_paths[0]))[0]
+    return save_figures(runs, labels, out_dir, stem)
+
+
+def save_figures(runs, labels, out_dir, stem):
+    """Writes out_dir/STEM_{controls,states}.{png,svg} of runs (columns keyed by CSV header,
+    as load_run gives them or Result's columns); returns the files written."""
     os.makedirs(out_dir, exist_ok=True)
     written = []
     for kind, fig in make_figures(runs, labels).items():

@@ -155,16 +155,15 @@ class Result:
             f.write(self._run.report_json())
 
     def plot(self, directory: str | os.PathLike[str] = ".") -> list[str]:
-        """Draws the command's figures of this run (tss_inverse.plot) into `directory`; returns
-        the files written."""
-        import tempfile
-
+        """Draws the command's figures of this run (tss_inverse.plot) into `directory`, named
+        after the maneuver file's stem; returns the files written."""
         from . import plot
 
-        with tempfile.TemporaryDirectory() as tmp:
-            csv = os.path.join(tmp, f"{self._run.stem}.csv")
-            self.to_csv(csv)
-            return plot.plot_runs([csv], out_dir=os.fspath(directory))
+        if not self.flown:
+            raise RuntimeError(f"nothing was flown ({self.status}: {self.message}): no figures")
+        columns, values = self._table
+        run = {name: values[:, j] for j, name in enumerate(columns)}
+        return plot.save_figures([run], [self._run.stem], os.fspath(directory), self._run.stem)
 
     def __repr__(self) -> str:
         return f"<tss_inverse.Result {self._run.name!r} on {self._run.model_name}: {self.status}>"

@@ -30,19 +30,17 @@ void set_dotted_key(YAML::Node root, const std::string& dotted_key, const std::s
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument("the value is not YAML (" + e.msg + ")");
   }
-  // Walk with explicit copies: yaml-cpp nodes are handles, and assigning one handle to another
-  // (node = node[key]) would overwrite the first node's contents instead of moving on.
-  std::vector<YAML::Node> path{root};
+  // yaml-cpp nodes are handles: `node = node[key]` would overwrite the node's contents, so the
+  // walk rebinds with reset().
+  YAML::Node node = root;
   std::string walked;
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-    YAML::Node parent = path.back();
     walked += (walked.empty() ? "" : ".") + parts[i];
-    if (!parent[parts[i]]) parent[parts[i]] = YAML::Node(YAML::NodeType::Map);
-    YAML::Node child = parent[parts[i]];
-    if (!child.IsMap()) throw std::invalid_argument(walked + " is not a mapping");
-    path.push_back(child);
+    if (!node[parts[i]]) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    node.reset(node[parts[i]]);
+    if (!node.IsMap()) throw std::invalid_argument(walked + " is not a mapping");
   }
-  path.back()[parts.back()] = value;
+  node[parts.back()] = value;
 }
 
 }  // namespace tss::io::detail

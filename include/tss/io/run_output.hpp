@@ -30,6 +30,13 @@ RunTable run_table(const RunDescription& run);
 void write_csv(std::ostream& out, const RunTable& table);
 std::string report_json(const RunDescription& run);  // the JSON report, as written
 
+// Whether the run has rows to write: not for invalid input, a failed trim or an aborted run,
+// where nothing was flown (the command then writes no CSV and no report).
+inline bool was_flown(const inverse::InverseResult& r) {
+  return r.status != core::SolverStatus::kInvalidInput &&
+         r.status != core::SolverStatus::kTrimFailed && r.status != core::SolverStatus::kAborted;
+}
+
 // Throw std::runtime_error when the file cannot be written.
 void write_csv(const std::string& path, const RunDescription& run);
 void write_report(const std::string& path, const RunDescription& run);
