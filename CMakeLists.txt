@@ -9,6 +9,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(TSS_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(TSS_BUILD_TESTS "Build the GoogleTest suite" ON)
+# The heap-allocation checks compile every solver again (without the extern templates); the
+# sanitizer preset leaves them out: what they prove is a property of the release build, and
+# tss_tests runs the same solvers under the sanitizers.
+option(TSS_BUILD_ALLOCATION_TESTS "Build the heap-allocation checks (tests/test_allocation.cpp)" ON)
 option(TSS_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(TSS_BUILD_APPS "Build the tss_inverse command" ON)
 option(TSS_BUILD_FUZZERS "Build the libFuzzer harnesses (clang only; see fuzz/)" OFF)

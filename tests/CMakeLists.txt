@@ -52,12 +52,14 @@ gtest_discover_tests(tss_tests DISCOVERY_TIMEOUT 60
 
 # The allocation checks replace the global operator new and switch on Eigen's run-time
 # malloc check, so they get an executable of their own that compiles the solvers itself.
-add_executable(tss_allocation_tests test_allocation.cpp)
-target_link_libraries(tss_allocation_tests PRIVATE tss_inverse::tss_inverse GTest::gtest_main)
-target_include_directories(tss_allocation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
-                                                        ${PROJECT_SOURCE_DIR}/examples/custom_model)
-target_compile_definitions(tss_allocation_tests PRIVATE EIGEN_RUNTIME_NO_MALLOC TSS_NO_EXTERN_TEMPLATES)
-tss_set_warnings(tss_allocation_tests)
-gtest_discover_tests(tss_allocation_tests DISCOVERY_TIMEOUT 60
-                     PROPERTIES ENVIRONMENT "TSS_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
-
+if(TSS_BUILD_ALLOCATION_TESTS)
+  add_executable(tss_allocation_tests test_allocation.cpp)
+  target_link_libraries(tss_allocation_tests PRIVATE tss_inverse::tss_inverse GTest::gtest_main)
+  target_include_directories(tss_allocation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                          ${PROJECT_SOURCE_DIR}/examples/custom_model)
+  target_compile_definitions(tss_allocation_tests PRIVATE EIGEN_RUNTIME_NO_MALLOC
+                                                          TSS_NO_EXTERN_TEMPLATES)
+  tss_set_warnings(tss_allocation_tests)
+  gtest_discover_tests(tss_allocation_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "TSS_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+endif()

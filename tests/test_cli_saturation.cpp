@@ -6,6 +6,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "cli_fixtures.hpp"
 #include "tss/core/units.hpp"
@@ -110,33 +112,83 @@ TEST(CliSaturation, TheImpossibleHopInHoldModeRunsToTheEndInsideTheLimits) {
   EXPECT_GT(marked, 0.0);
 }
 
-// With position limits only (examples/saturation/hurdle_hop_60m_10s_position_limits.yaml: rates
-// of 1000 deg/s, which never bind), the position error is back under 1 m within 10 s of the
-// end of the last saturation. With the shipped rate limits it is not (README, actuator
-// limits): that part of the hold is open.
-TEST(CliSaturation, WithPositionLimitsOnlyTheHopComesBackToThePathWithin10s) {
-  const auto r =
-      run("'" + example("hurdle_hop_60m_10s_position_limits") + "' -o hop.csv --report r.json",
-          "sat_hop_recovery");
+namespace {
+
+// A hold-mode run through the command whose position error is back under 1 m within 10 s of
+// the end of its last saturation (the acceptance of the hold), read from its CSV and report.
+void expect_back_on_the_path_within_10s(const std::string& path, const std::string& tag) {
+  const auto r = run("'" + path + "' -o hop.csv --report r.json", tag);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const Csv csv = read_csv(r.dir / "hop.csv");
+  expect_rows_within_limits(csv, limits_of(path), true);
   const auto report = read_json(r.dir / "r.json");
   double last_end = 0.0;
   for (const auto& s : report["saturation_intervals"])
     last_end = std::max(last_end, s["end_s"].get<double>());
+  ASSERT_GT(last_end, 0.0) << tag;
+  // From the CSV: the first row after which the error stays under 1 m to the end.
   const auto& t = csv["t"];
   const auto& e = csv["position_error_m"];
-  double worst_after_10s = 0.0, worst = 0.0;
+  double worst = 0.0, back_at = NAN;
   for (std::size_t k = 0; k < csv.rows(); ++k) {
     worst = std::max(worst, e[k]);
-    if (t[k] >= last_end + 10.0) worst_after_10s = std::max(worst_after_10s, e[k]);
+    if (e[k] >= 1.0) back_at = NAN;
+    if (e[k] < 1.0 && std::isnan(back_at)) back_at = t[k];
   }
-  ASSERT_GT(last_end, 0.0);
-  ASSERT_LE(last_end + 10.0, t.back()) << "the run must last 10 s beyond the last saturation";
   EXPECT_GT(worst, 1.0) << "the hop cannot be flown: the helicopter falls behind";
-  EXPECT_LT(worst_after_10s, 1.0);
-  ASSERT_TRUE(report["recovery_time_s"].is_number());
-  EXPECT_LT(report["recovery_time_s"].get<double>(), 10.0);
+  ASSERT_FALSE(std::isnan(back_at)) << tag << ": never back under 1 m";
+  EXPECT_LT(back_at - last_end, 10.0) << tag;
+  EXPECT_GE(t.back() - back_at, 5.0) << tag << ": back under 1 m for at least 5 s";
+  // The report's recovery time says the same.
+  ASSERT_TRUE(report["recovery_time_s"].is_number()) << tag;
+  EXPECT_NEAR(report["recovery_time_s"].get<double>(), std::max(0.0, back_at - last_end), 1e-6)
+      << tag;
+}
+
+// A copy of a saturation example with some of its text replaced, in the test's directory.
+std::string edited_example(const std::string& name, const std::string& tag,
+                           const std::vector<std::pair<std::string, std::string>>& edits) {
+  std::string text = read_text(example(name));
+  for (const auto& [from, to] : edits) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  const fs::path dir = fs::temp_directory_path() / ("tss_cli_edit_" + tag);
+  fs::create_directories(dir);
+  const fs::path path = dir / (name + ".yaml");
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+}  // namespace
+
+// With position limits only (rates of 1000 deg/s, which never bind).
+TEST(CliSaturation, WithPositionLimitsOnlyTheHopComesBackToThePathWithin10s) {
+  expect_back_on_the_path_within_10s(example("hurdle_hop_60m_10s_position_limits"),
+                                     "sat_hop_recovery");
+}
+
+// With the model files' assumed rate limits, on the linear and the nonlinear Bo-105. Before
+// the hold's look-ahead (solver.saturation_horizon) and braked fast problem
+// (solver.saturation_rate_time) this hop departed (607 m, 214 m at the end).
+TEST(CliSaturation, WithTheAssumedRateLimitsTheHopComesBackToThePathWithin10s) {
+  expect_back_on_the_path_within_10s(example("hurdle_hop_60m_10s"), "sat_hop_rates");
+  expect_back_on_the_path_within_10s(
+      edited_example("hurdle_hop_60m_10s", "nonlinear",
+                     {{"builtin: bo105", "builtin: bo105_nonlinear"}}),
+      "sat_hop_rates_nonlinear");
+}
+
+// Two neighbours of that hop which departed with the braked fast problem alone (horizon 0,
+// README's table): 50 m in 10 s and 45 m in 12 s.
+TEST(CliSaturation, NeighbouringHopsComeBackToo) {
+  expect_back_on_the_path_within_10s(
+      edited_example("hurdle_hop_60m_10s", "h50", {{"height: 60", "height: 50"}}), "sat_hop_50");
+  expect_back_on_the_path_within_10s(
+      edited_example("hurdle_hop_60m_10s", "h45",
+                     {{"height: 60", "height: 45"}, {"hop_duration: 10", "hop_duration: 12"}}),
+      "sat_hop_45");
 }
 
 TEST(CliSaturation, LoAndIntegrationHoldTheSameWayAndReportIt) {
@@ -225,6 +277,14 @@ TEST(CliSaturation, BadSaturationValuesAreLocatedErrors) {
     EXPECT_NE(r.output.find("rate.yaml:11:"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("model.control_rate_limits_deg_s.theta_1c: must be positive"),
               std::string::npos)
+        << r.output;
+  }
+  for (const std::string key : {"saturation_horizon", "saturation_rate_time"}) {
+    std::ofstream(dir / (key + ".yaml")) << text << "  " << key << ": -0.5\n";
+    const auto r = run("'" + (dir / (key + ".yaml")).string() + "'", "sat_bad_" + key);
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.output.find(key + ".yaml:"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("solver." + key + ": must not be negative"), std::string::npos)
         << r.output;
   }
   const auto r =

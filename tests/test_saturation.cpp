@@ -88,7 +88,7 @@ TEST(HeldFastProblem, BeyondThePositionLimitsNoPointOfTheBoxDoesBetter) {
   const auto& lim = c.model.limits();
   auto cost = [&](const Eigen::Vector3d& u) {
     return attitude_residual(fast.integrate(c.trim.x, 0.0, c.commands, u), c.target,
-                             c.options.fast_rate_time_s)
+                             c.options.saturation_rate_time_s)
         .squaredNorm();
   };
   const double held_cost = cost(r.fast_controls);
@@ -106,7 +106,8 @@ TEST(HeldFastProblem, BeyondThePositionLimitsNoPointOfTheBoxDoesBetter) {
         grid_min = std::min(grid_min, cost(u));
       }
   EXPECT_LE(held_cost, grid_min * (1.0 + 1e-9));
-  // KKT by central differences: free components stationary, held ones pushed outward.
+  // KKT by central differences: components inside the box stationary, those on a bound
+  // pushed outward.
   for (int k = 0; k < 3; ++k) {
     const int role = inverse::kFastRoles[k];
     const double u = r.fast_controls(k);
@@ -117,24 +118,26 @@ TEST(HeldFastProblem, BeyondThePositionLimitsNoPointOfTheBoxDoesBetter) {
     up(k) += h;
     down(k) -= h;
     const double g = (cost(up) - cost(down)) / (2.0 * h);
-    if (r.held[k] == numerics::Bound::kUpper) {
+    if (u == lim.max(role)) {
       EXPECT_LT(g, 1e-6) << "component " << k;
-    } else if (r.held[k] == numerics::Bound::kLower) {
+    } else if (u == lim.min(role)) {
       EXPECT_GT(g, -1e-6) << "component " << k;
     } else {
       EXPECT_NEAR(g, 0.0, 1e-6 * (1.0 + held_cost)) << "component " << k;
     }
   }
-  // The lateral cyclic, which the roll demand needs most of, is the one held on its range.
+  // The lateral cyclic, which the roll demand needs most of, is reported held at its range:
+  // the exact solution asked for it beyond (the braked held solution may stop short).
   EXPECT_NE(r.held[0], numerics::Bound::kFree);
   EXPECT_EQ(r.held_kind[0], inverse::LimitKind::kPosition);
   const int role = core::kDeltaA;
-  EXPECT_EQ(r.fast_controls(0),
-            r.held[0] == numerics::Bound::kUpper ? lim.max(role) : lim.min(role));
+  EXPECT_TRUE(r.held[0] == numerics::Bound::kUpper ? r.unconstrained(0) > lim.max(role)
+                                                   : r.unconstrained(0) < lim.min(role));
 }
 
 // With a rate limit of 20 deg/s the box of one step is +-1.25 deg around the trim controls:
-// the held controls stay there, on the rate bound, and do at least as well as its corners.
+// the held controls stay inside it, the demand is reported as a rate limit, and no point of
+// a grid over the box does better.
 TEST(HeldFastProblem, ARateLimitIsABoxAroundThePreviousControls) {
   FastCase c = roll_demand(2.0, 20.0);
   sim::CountedDynamics<Model> f(c.model);
@@ -148,7 +151,7 @@ TEST(HeldFastProblem, ARateLimitIsABoxAroundThePreviousControls) {
   EXPECT_EQ(r.held_kind[0], inverse::LimitKind::kRate);
   auto cost = [&](const Eigen::Vector3d& u) {
     return attitude_residual(fast.integrate(c.trim.x, 0.0, c.commands, u), c.target,
-                             c.options.fast_rate_time_s)
+                             c.options.saturation_rate_time_s)
         .squaredNorm();
   };
   const double held_cost = cost(r.fast_controls);
@@ -178,24 +181,31 @@ TEST(HeldFastProblem, StopModeReportsTheViolationAndHoldsNothing) {
   EXPECT_FALSE(r.any_held());
 }
 
+namespace {
+
 // The slow problem asked to climb 3 m in one 0.25 s interval from hover: no collective can.
 // The held point is inside every limit and no feasible point of a grid over its box (the
 // collective's range, the attitude within saturation_attitude_rate * Delta_t of the previous
-// interval's) does better.
-TEST(HeldSlowProblem, AnImpossibleClimbLeavesTheLeastWeightedErrorInsideTheLimits) {
+// interval's) does better on the held objective (docs/maneuver-format.md), measured at the end
+// of the interval (horizon 0) or 1.5 s ahead with the acceleration held (the default).
+void expect_held_point_beats_its_box(double horizon_s) {
   const Model m = bo105_hover();
   const Trimmed t = hover_trim(m);
   inverse::TssOptions o;
   o.saturation = inverse::SaturationMode::kHold;
+  o.saturation_horizon_s = horizon_s;
   const inverse::Constraint heading{core::ExtraCondition::kHeading, 0.0};
   sim::CountedDynamics<Model> f(m);
   inverse::SlowProblem<Model> slow(f, o, heading, t.x, t.u);
   const inverse::SlowStart start{core::position_I(t.x), core::velocity_I(t.x)};
-  const Eigen::Vector3d target = start.position_I + Eigen::Vector3d(0.2, -0.1, -3.0);
-  const Eigen::Vector3d target_velocity(0.0, 0.0, -12.0);  // climbing, as the target asks
+  inverse::SlowTarget target;
+  target.position_I = start.position_I + Eigen::Vector3d(0.2, -0.1, -3.0);
+  target.velocity_I = Eigen::Vector3d(0.0, 0.0, -12.0);  // climbing, as the target asks
+  target.horizon_position_I = start.position_I + Eigen::Vector3d(0.5, -0.3, -15.0);
+  target.horizon_velocity_I = Eigen::Vector3d(0.0, 0.0, -10.0);
   const inverse::SlowControl guess(t.u(core::kDeltaC), t.x(core::kPhi), t.x(core::kTheta),
                                    t.x(core::kPsi));
-  const auto sol = slow.solve(start, target, guess, target_velocity);
+  const auto sol = slow.solve(start, target, guess);
   ASSERT_EQ(sol.status, core::SolverStatus::kConverged) << sol.message;
   ASSERT_TRUE(sol.held());
   EXPECT_EQ(sol.held_collective, numerics::Bound::kUpper);
@@ -205,20 +215,26 @@ TEST(HeldSlowProblem, AnImpossibleClimbLeavesTheLeastWeightedErrorInsideTheLimit
   EXPECT_LE(sol.z(0), lim.max(core::kDeltaC) + 1e-12);
 
   const double w = o.saturation_extra_weight_m_per_rad;
+  const double tau = 1.0 / o.drift_bandwidth_rad_s;
+  const double h = horizon_s;
   auto cost = [&](const inverse::SlowControl& z, bool* feasible) {
-    const auto c = slow.conditions_at(start, target, guess, z);
+    const auto c = slow.conditions_at(start, target.position_I, guess, z);
     *feasible = true;
     for (int k = 0; k < 3; ++k) {
       const int role = inverse::kFastRoles[k];
       if (c.fast_controls_bar(k) > lim.max(role) || c.fast_controls_bar(k) < lim.min(role))
         *feasible = false;
     }
-    // The held objective (docs/maneuver-format.md): the velocity error counts as the position
-    // error it makes one 1 / drift_bandwidth later.
-    const double tau = 1.0 / o.drift_bandwidth_rad_s;
-    return c.position_error.squaredNorm() +
-           tau * tau * (c.end_velocity_I - target_velocity).squaredNorm() +
-           w * w * c.extra * c.extra;
+    // The velocity error counts as the position error it makes one 1 / drift_bandwidth later.
+    if (h <= o.slow_step_s) {
+      return c.position_error.squaredNorm() +
+             tau * tau * (c.end_velocity_I - target.velocity_I).squaredNorm() +
+             w * w * c.extra * c.extra;
+    }
+    const Eigen::Vector3d a = c.start_acceleration_I;  // from hover: V0 = 0
+    const Eigen::Vector3d r = start.position_I + 0.5 * h * h * a - target.horizon_position_I;
+    const Eigen::Vector3d v = h * a - target.horizon_velocity_I;
+    return r.squaredNorm() + tau * tau * v.squaredNorm() + w * w * c.extra * c.extra;
   };
   bool feasible = false;
   const double held_cost = cost(sol.z, &feasible);
@@ -241,6 +257,16 @@ TEST(HeldSlowProblem, AnImpossibleClimbLeavesTheLeastWeightedErrorInsideTheLimit
         }
 }
 
+}  // namespace
+
+TEST(HeldSlowProblem, AnImpossibleClimbLeavesTheLeastWeightedErrorAtTheIntervalsEnd) {
+  expect_held_point_beats_its_box(0.0);
+}
+
+TEST(HeldSlowProblem, AnImpossibleClimbLeavesTheLeastWeightedErrorAtTheHorizon) {
+  expect_held_point_beats_its_box(1.5);
+}
+
 // The collective's rate limit holds the slow problem's collective within rate * Delta_t of the
 // previous interval's, and stop mode names the rate.
 TEST(HeldSlowProblem, TheCollectiveRateLimitBoundsTheStepFromThePreviousInterval) {
@@ -257,7 +283,11 @@ TEST(HeldSlowProblem, TheCollectiveRateLimitBoundsTheStepFromThePreviousInterval
     o.saturation = mode;
     sim::CountedDynamics<Model> f(m);
     inverse::SlowProblem<Model> slow(f, o, heading, t.x, t.u);
-    const auto sol = slow.solve(start, target, guess, Eigen::Vector3d(0.0, 0.0, -0.8));
+    // Climbing at 0.8 m/s: 0.1 m up at the end of the interval, 1.2 m at the 1.5 s horizon.
+    inverse::SlowTarget climb{target, Eigen::Vector3d(0.0, 0.0, -0.8)};
+    climb.horizon_position_I = start.position_I + Eigen::Vector3d(0.0, 0.0, -1.2);
+    climb.horizon_velocity_I = climb.velocity_I;
+    const auto sol = slow.solve(start, climb, guess);
     const double reach = core::deg_to_rad(rate_deg_s) * o.slow_step_s;
     if (mode == inverse::SaturationMode::kStop) {
       EXPECT_EQ(sol.status, core::SolverStatus::kSaturated);
@@ -336,8 +366,8 @@ TEST(HoldMode, EveryMethodFliesTheImpossibleHopToTheEndInsideTheLimits) {
 
 // With position limits only (no rate limits), the drift-corrected scheme brings the
 // helicopter back to the path after the collective is free again: under 1 m within 10 s of
-// the last saturation (3.6 s measured), exactly on the path at the end. With the shipped
-// rate limits it does not (README, actuator limits: the open part of the hold).
+// the last saturation, on the path at the end (tests/test_cli_saturation.cpp flies the same
+// with the shipped rate limits).
 TEST(HoldMode, TheDriftCorrectedSchemeRecoversFromTheHeldCollective) {
   model::Helicopter heli = test::helicopter("bo105");
   heli.limits.rate_per_s.setConstant(INFINITY);  // position limits only

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "model_fixtures.hpp"
+#include "tss/inverse/compiled_models.hpp"  // the solvers compiled once (extern templates)
 #include "tss/inverse/initial_condition.hpp"
 #include "tss/inverse/metrics.hpp"
 #include "tss/inverse/tss_solver.hpp"

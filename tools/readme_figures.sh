@@ -16,15 +16,20 @@ trap 'rm -rf "$work"' EXIT
   --name hurdle_hop -o docs/figures
 "$python" -m tss_inverse.plot "$work/slalom_tss.csv" --label tss --name slalom -o docs/figures
 # The hurdle-hop beyond the collective, held at the limits (README, actuator limits): with
-# position limits only (the figure), and with the model file's rate limits (numbers only).
+# the model file's rate limits (the figure), on the nonlinear Bo-105 too, and with position
+# limits only (numbers only).
 "$exe" examples/saturation/hurdle_hop_60m_10s_position_limits.yaml -o "$work/hop_held.csv" \
   --report "$work/hop_held.json" --quiet
 "$exe" examples/saturation/hurdle_hop_60m_10s.yaml -o "$work/hop_held_rates.csv" \
   --report "$work/hop_held_rates.json" --quiet
+sed 's/builtin: bo105$/builtin: bo105_nonlinear/' examples/saturation/hurdle_hop_60m_10s.yaml \
+  > "$work/hop_nonlinear.yaml"
+"$exe" "$work/hop_nonlinear.yaml" -o "$work/hop_held_rates_nonlinear.csv" \
+  --report "$work/hop_held_rates_nonlinear.json" --quiet
 "$exe" examples/saturation/side_step_slow_cyclic.yaml -o "$work/side_step_held.csv" \
   --report "$work/side_step_held.json" --quiet
-"$python" -m tss_inverse.plot "$work/hop_held.csv" --label "tss, hold" --name hurdle_hop_held \
-  -o docs/figures
+"$python" -m tss_inverse.plot "$work/hop_held_rates.csv" --label "tss, hold" \
+  --name hurdle_hop_held -o docs/figures
 # The figures the README quotes about these plots.
 "$python" - "$work" <<'PY'
 import sys
@@ -47,10 +52,11 @@ def held_summary(name):
           f"{r['final_position_error_m']:.3f} m, {len(r['saturation_intervals'])} intervals "
           f"({', '.join(c + ' ' + k for c, k in kinds)}), back within 1 m "
           + (f"{back:.2f} s after the last" if back is not None else "never"))
-for name in ("hop_held", "hop_held_rates", "side_step_held"):
+for name in ("hop_held", "hop_held_rates", "hop_held_rates_nonlinear", "side_step_held"):
     held_summary(name)
-held = plot_run.load_run(f"{d}/hop_held.csv")
-print(f"hop_held: pitch up to {max(held['theta_deg']):.1f} deg")
+for name in ("hop_held", "hop_held_rates", "hop_held_rates_nonlinear"):
+    held = plot_run.load_run(f"{d}/{name}.csv")
+    print(f"{name}: pitch {min(held['theta_deg']):.1f} to {max(held['theta_deg']):.1f} deg")
 print(f"slalom: bank {min(slalom['phi_deg']):.1f} to {max(slalom['phi_deg']):.1f} deg, pitch "
       f"within {worst(slalom['theta_deg'], slalom['theta_cmd_deg']):.3f} deg of its command, "
       f"altitude error {worst(slalom['R_D'], slalom['R_D_des']):.3f} m")

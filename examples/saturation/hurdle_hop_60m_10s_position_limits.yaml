@@ -1,9 +1,9 @@
 # The same hurdle-hop beyond the collective (60 m in 10 s at 60 kt), held at the limits, with
 # the actuators' rate limits made 1000 deg/s so that only the position limits bind: the
-# collective is held at its 24 deg limit, the helicopter falls up to 31 m behind the hop, and
-# the drift-corrected scheme brings it back within 1 m 3.6 s after the collective is free again.
-# With the model file's assumed rates (hurdle_hop_60m_10s.yaml) the hold does not come back:
-# README, actuator limits. Flown by tests/test_cli_saturation.cpp and tools/readme_figures.sh.
+# collective is held at its 24 deg limit, the helicopter falls up to 20 m behind the hop, and
+# the drift-corrected scheme brings it back within 1 m 6.9 s after the collective is free
+# again (hurdle_hop_60m_10s.yaml flies it with the model file's assumed rates). Flown by
+# tests/test_cli_saturation.cpp and tools/readme_figures.sh.
 name: hurdle-hop-60m-10s-position-limits
 model:
   builtin: bo105

@@ -109,3 +109,17 @@ def test_cases_the_format_refuses_can_be_rows():
     assert table["status"].tolist() == ["saturated", "ok", "invalid_input", "saturated"]
     assert "desired speed is smaller" in table["message"].iloc[2]
     assert math.isnan(table["max_error_m"].iloc[2])
+
+
+def test_hold_rows_carry_the_recovery_time():
+    """recovery_time_s is the report's (hold mode), NaN where the report has none."""
+    held_hop = ROOT / "examples" / "saturation" / "hurdle_hop_60m_10s.yaml"
+    table = tss_inverse.sweep(held_hop, grid={"trajectory.height": [50.0, 60.0]}, threads=1,
+                              progress=False)
+    for _, row in table.iterrows():
+        report = tss_inverse.solve(held_hop, {"trajectory.height": row["trajectory.height"]}).report
+        assert report["recovery_time_s"] is not None
+        assert row["recovery_time_s"] == report["recovery_time_s"]
+        assert row["recovery_time_s"] < 10.0  # back on the path (README, actuator limits)
+    stop = tss_inverse.sweep(HOP, grid={"trajectory.height": [10.0]}, threads=1, progress=False)
+    assert math.isnan(stop["recovery_time_s"].iloc[0])

@@ -4,7 +4,8 @@
 
 Writes DIR/STEM_controls.{png,svg} (the four controls as fractions of full range, with the
 slow-timescale values of the cyclic and pedals where the run has them, and the spans a
-control was held at a limit shaded, from the delta_X_sat columns of solver.saturation: hold) and
+control was held at or asked beyond a limit shaded, from the delta_X_sat columns of
+solver.saturation: hold) and
 DIR/STEM_states.{png,svg} (speed, Euler angles against the attitude commands, altitude and
 ground track against the desired path). With two CSVs (say tss and lo) both
 runs are overlaid; the desired path is the first run's. Runs in the package's environment
@@ -97,7 +98,7 @@ def controls_figure(runs, labels):
         for run, label, colour in zip(runs, labels, RUN_COLOURS):
             for i, (start, end) in enumerate(saturated_spans(run, column)):
                 ax.axvspan(start, end, color=colour, alpha=0.15, linewidth=0,
-                           label=f"{label}, held at a limit" if i == 0 else None)
+                           label=f"{label}, saturated (held, or asked beyond a limit)" if i == 0 else None)
             ax.plot(run["t"], run[column], color=colour, label=label)
             if slow_column and has_values(run, slow_column):
                 ax.plot(run["t"], run[slow_column], color=colour, linestyle="--", linewidth=0.9,

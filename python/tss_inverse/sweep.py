@@ -24,7 +24,7 @@ TARGET_TASK_SECONDS = 2.0
 RESULT_COLUMNS = [
     "model", "status", "ok", "message", "saturated_control", "saturation_limit",
     "saturation_time_s", "max_error_m",
-    "final_error_m", "peak_p_deg_s", "peak_q_deg_s", "peak_r_deg_s",
+    "final_error_m", "recovery_time_s", "peak_p_deg_s", "peak_q_deg_s", "peak_r_deg_s",
     "smallest_control_margin", "end_time_s", "cpu_seconds", "rhs_evaluations",
 ]
 
@@ -36,6 +36,10 @@ def grid_cases(grid: Mapping[str, Sequence[Any]]) -> list[dict[str, Any]]:
         if isinstance(grid[key], (str, bytes)) or not isinstance(grid[key], Iterable):
             raise ValueError(f"grid {key}: expected a list of values")
     return [dict(zip(keys, values)) for values in itertools.product(*(list(grid[k]) for k in keys))]
+
+
+def _number_or_nan(value: Any) -> float:
+    return math.nan if value is None else float(value)
 
 
 def case_row(result: Result) -> dict[str, Any]:
@@ -59,6 +63,7 @@ def case_row(result: Result) -> dict[str, Any]:
         "saturation_time_s": math.nan if at is None else at,
         "max_error_m": report["max_position_error_m"],
         "final_error_m": report["final_position_error_m"],
+        "recovery_time_s": _number_or_nan(report.get("recovery_time_s")),
         "peak_p_deg_s": peaks[0],
         "peak_q_deg_s": peaks[1],
         "peak_r_deg_s": peaks[2],

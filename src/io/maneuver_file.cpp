@@ -60,6 +60,13 @@ double optional_positive(const Context& c, const YAML::Node& map, const char* ke
                          const std::string& field, double fallback) {
   return map[key] ? c.r.positive(map[key], field) : fallback;
 }
+double optional_non_negative(const Context& c, const YAML::Node& map, const char* key,
+                             const std::string& field, double fallback) {
+  if (!map[key]) return fallback;
+  const double v = c.r.number(map[key], field);
+  if (v < 0.0) c.r.fail(map[key], field + ": must not be negative");
+  return v;
+}
 bool optional_bool(const Context& c, const YAML::Node& map, const char* key,
                    const std::string& field, bool fallback) {
   if (!map[key]) return fallback;
@@ -328,25 +335,37 @@ void parse_model_section(const Context& c, const YAML::Node& node, Maneuver& m) 
         m.nonlinear ? m.nonlinear->configuration.limits : m.helicopter.limits;
     detail::control_rate_limits(c.r, node["control_rate_limits_deg_s"], limits, "model.");
   }
-  if (node["trim_speed"]) {
-    m.trim_speed_mps = c.r.number(node["trim_speed"], "model.trim_speed");
-    if (m.trim_speed_mps < 0.0)
-      c.r.fail(node["trim_speed"], "model.trim_speed: must not be negative");
-  }
+  m.trim_speed_mps =
+      optional_non_negative(c, node, "trim_speed", "model.trim_speed", m.trim_speed_mps);
   if (optional_bool(c, node, "interpolate", "model.interpolate", false)) {
     m.selection = model::ConditionSelection::kInterpolate;
   }
 }
 
 void parse_solver_section(const Context& c, const YAML::Node& s, Maneuver& m) {
-  c.r.reject_unknown_keys(
-      s,
-      {"method", "slow_step", "fast_intervals", "integration_step", "lo_delay", "drift_correction",
-       "drift_bandwidth", "predictor", "neglect_fast_control_forces", "attitude_filter_frequency",
-       "attitude_filter_damping", "attitude_filter_lead", "fast_rate_time", "integrator",
-       "jacobian_update", "lo_solver", "saturation", "saturation_extra_weight",
-       "saturation_attitude_rate"},
-      "solver");
+  c.r.reject_unknown_keys(s,
+                          {"method",
+                           "slow_step",
+                           "fast_intervals",
+                           "integration_step",
+                           "lo_delay",
+                           "drift_correction",
+                           "drift_bandwidth",
+                           "predictor",
+                           "neglect_fast_control_forces",
+                           "attitude_filter_frequency",
+                           "attitude_filter_damping",
+                           "attitude_filter_lead",
+                           "fast_rate_time",
+                           "integrator",
+                           "jacobian_update",
+                           "lo_solver",
+                           "saturation",
+                           "saturation_extra_weight",
+                           "saturation_attitude_rate",
+                           "saturation_rate_time",
+                           "saturation_horizon"},
+                          "solver");
   auto& o = m.solver.tss;
   m.solver.method =
       choice(c, s, "method", "solver.method",
@@ -382,11 +401,8 @@ void parse_solver_section(const Context& c, const YAML::Node& s, Maneuver& m) {
                              {{"carried", numerics::JacobianUpdate::kCarried},
                               {"fresh", numerics::JacobianUpdate::kFresh}},
                              o.jacobian_update);
-  if (s["fast_rate_time"]) {
-    o.fast_rate_time_s = c.r.number(s["fast_rate_time"], "solver.fast_rate_time");
-    if (o.fast_rate_time_s < 0.0)
-      c.r.fail(s["fast_rate_time"], "solver.fast_rate_time: must not be negative");
-  }
+  o.fast_rate_time_s =
+      optional_non_negative(c, s, "fast_rate_time", "solver.fast_rate_time", o.fast_rate_time_s);
   m.solver.lo_solver = choice(c, s, "lo_solver", "solver.lo_solver",
                               {{"newton", inverse::LoOptions::StepSolver::kNewton},
                                {"slsqp", inverse::LoOptions::StepSolver::kSlsqp}},
@@ -401,6 +417,10 @@ void parse_solver_section(const Context& c, const YAML::Node& s, Maneuver& m) {
   o.saturation_attitude_rate_rad_s = core::deg_to_rad(
       optional_positive(c, s, "saturation_attitude_rate", "solver.saturation_attitude_rate",
                         core::rad_to_deg(o.saturation_attitude_rate_rad_s)));
+  o.saturation_rate_time_s = optional_non_negative(
+      c, s, "saturation_rate_time", "solver.saturation_rate_time", o.saturation_rate_time_s);
+  o.saturation_horizon_s = optional_non_negative(
+      c, s, "saturation_horizon", "solver.saturation_horizon", o.saturation_horizon_s);
   o.predictor = choice(
       c, s, "predictor", "solver.predictor",
       {{"helix", inverse::SlowPredictor::kCubicHelix}, {"rk4", inverse::SlowPredictor::kRk4}},

@@ -37,8 +37,8 @@ struct FastResult {
   // Newton's solution before any hold, and whether it converged (the demand of a hold).
   core::Vector3<double> unconstrained = core::Vector3<double>::Zero();
   bool unconstrained_converged = false;
-  // hold: the fast controls (delta_A, delta_B, delta_P) held on a bound of the box, and which
-  // limit that bound is.
+  // hold: the fast controls (delta_A, delta_B, delta_P) held on a bound of the box or asked
+  // beyond it, and which limit that bound is.
   numerics::BoundSet<3> held{numerics::Bound::kFree, numerics::Bound::kFree,
                              numerics::Bound::kFree};
   std::array<LimitKind, 3> held_kind{};
@@ -109,10 +109,11 @@ class FastProblem {
         has_previous_ ? core::Vector3<double>(2.0 * fast_guess - previous_) : fast_guess;
     previous_ = fast_guess;
     has_previous_ = true;
+    double rate_time_s = options_.fast_rate_time_s;
     auto residual_of = [&](const core::Vector3<double>& u, bool probe) {
       const State x = integrate(x0, t0, commands, u, !probe);
       if (!probe) x_end = x;
-      return residual(x, target_attitude, target_rate);
+      return residual(x, target_attitude, target_rate, rate_time_s);
     };
     const auto outcome = numerics::solve_newton<3>(residual_of, start, settings, jacobian_);
     const core::Vector3<double>& u = outcome.x;
@@ -148,19 +149,27 @@ class FastProblem {
     numerics::BoxGaussNewtonSettings box_settings;
     box_settings.tolerance = options_.attitude_tolerance_rad;
     const core::Vector3<double> box_start = u.allFinite() ? u : fast_guess;
+    // A held cyclic reaches the commanded attitude still turning: brake the turn in time
+    // (TssOptions::saturation_rate_time_s).
+    rate_time_s = options_.saturation_rate_time_s;
     const auto held =
         numerics::solve_box_gauss_newton<3, 3>(residual_of, box_start, lo, hi, box_settings);
     result.iterations += held.iterations;
     result.fast_controls = held.x;
     result.end_state = x_end;
     result.residual_rad = held.residual.template lpNorm<Eigen::Infinity>();
-    result.held = held.bounds;
     for (int k = 0; k < 3; ++k) {
       const int role = kFastRoles[k];
-      const double bound = held.bounds[k] == numerics::Bound::kUpper ? hi(k) : lo(k);
+      numerics::Bound side = held.bounds[k];
+      // A demand beyond the box is a saturation even where the braked solution is inside it.
+      if (side == numerics::Bound::kFree && result.unconstrained_converged) {
+        if (u(k) > hi(k)) side = numerics::Bound::kUpper;
+        if (u(k) < lo(k)) side = numerics::Bound::kLower;
+      }
+      result.held[k] = side;
+      const bool upper = side == numerics::Bound::kUpper;
       const bool at_position =
-          bound ==
-          (held.bounds[k] == numerics::Bound::kUpper ? limits.max(role) : limits.min(role));
+          (upper ? hi(k) : lo(k)) == (upper ? limits.max(role) : limits.min(role));
       result.held_kind[k] = at_position ? LimitKind::kPosition : LimitKind::kRate;
     }
     // Whatever finite point the box solve ends at is the best this sub-interval can do inside
@@ -179,13 +188,14 @@ class FastProblem {
     return u;
   }
 
-  core::Vector3<double> residual(const State& x, const core::Vector3<double>& attitude,
-                                 const core::Vector3<double>& rate) const {
+  // Attitude error + rate_time_s * Euler-rate error at the end of the sub-interval.
+  static core::Vector3<double> residual(const State& x, const core::Vector3<double>& attitude,
+                                        const core::Vector3<double>& rate, double rate_time_s) {
     const core::Vector3<double> euler = core::euler(x);
-    if (options_.fast_rate_time_s == 0.0) return euler - attitude;
+    if (rate_time_s == 0.0) return euler - attitude;
     const core::Vector3<double> euler_rate =
         core::euler_rate_matrix(x(core::kPhi), x(core::kTheta)) * core::rates_B(x);
-    return euler - attitude + options_.fast_rate_time_s * (euler_rate - rate);
+    return euler - attitude + rate_time_s * (euler_rate - rate);
   }
 
   sim::CountedDynamics<Model>& f_;

@@ -72,6 +72,20 @@ struct TssOptions {
   // result changes), inside what full cyclic gives (faster lets the hold chase its target with
   // attitudes the fast problem cannot follow: README, actuator limits).
   double saturation_attitude_rate_rad_s = 30.0 * M_PI / 180.0;
+  // hold: the fast problem's rate time (as fast_rate_time_s) in a sub-interval whose exact
+  // solution leaves the box of its controls, s. A rate-held cyclic reaches the commanded
+  // attitude still turning, and the nearly end-attitude condition (0.1 s) then overshoots and
+  // chases it; weighing the rate error more brakes the turn in time.
+  double saturation_rate_time_s = 0.7;
+  // hold: the held slow problem judges a slow control by the error it leaves this long after
+  // the start of its interval (its acceleration held), against the drift-corrected path then,
+  // s; up to slow_step_s: at the end of the interval. At the interval's end the greedy choice
+  // after a held collective tilts at the attitude-rate bound toward an acceleration of several
+  // g and cannot unwind in time: the slow loop swings the pitch command between its +-80 deg
+  // bounds. Both defaults are the middle of the region where the hurdle-hop family of
+  // examples/saturation/recovery.py comes back on all four helicopters (README, actuator
+  // limits: the table, and how it falls off around them).
+  double saturation_horizon_s = 1.5;
 
   double fast_step_s() const { return slow_step_s / fast_intervals; }
   // Whether the verifying flight is the fast problem's (see reuse_fast_flight).
@@ -124,6 +138,10 @@ struct TssOptions {
       return fail("saturation_extra_weight_m_per_rad must be positive and finite");
     if (!positive(saturation_attitude_rate_rad_s))
       return fail("saturation_attitude_rate_rad_s must be positive and finite");
+    if (!(saturation_rate_time_s >= 0.0) || !std::isfinite(saturation_rate_time_s))
+      return fail("saturation_rate_time_s must be finite and not negative");
+    if (!(saturation_horizon_s >= 0.0) || !std::isfinite(saturation_horizon_s))
+      return fail("saturation_horizon_s must be finite and not negative");
     return true;
   }
 };

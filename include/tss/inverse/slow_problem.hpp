@@ -33,6 +33,15 @@
 
 namespace tss::inverse {
 
+// Where one slow interval [t0, t1] should take the slow states.
+struct SlowTarget {
+  core::Vector3<double> position_I = core::Vector3<double>::Zero();  // R(t1): the condition
+  core::Vector3<double> velocity_I = core::Vector3<double>::Zero();  // V(t1)
+  // The path at t0 + saturation_horizon_s (TssOptions), position and velocity.
+  core::Vector3<double> horizon_position_I = core::Vector3<double>::Zero();
+  core::Vector3<double> horizon_velocity_I = core::Vector3<double>::Zero();
+};
+
 struct SlowSolution {
   core::SolverStatus status = core::SolverStatus::kMaxIterations;
   SlowControl z = SlowControl::Zero();      // (delta_C, phi, theta, psi)
@@ -45,8 +54,9 @@ struct SlowSolution {
   LimitViolation violation;   // of the collective's rate limit, when that is what failed
   std::string message;
   // solver.saturation: hold. The collective on a bound of its box (position limits and the
-  // rate limit from the previous interval's), the quasi-steady fast controls u_F_bar on their
-  // position limits, and the unconstrained square solution where Newton found one.
+  // rate limit from the previous interval's) or asked beyond it, the quasi-steady fast
+  // controls u_F_bar on their position limits, and the unconstrained square solution where
+  // Newton found one.
   numerics::Bound held_collective = numerics::Bound::kFree;
   LimitKind held_collective_kind = LimitKind::kPosition;
   numerics::BoundSet<3> held_quasi_steady{numerics::Bound::kFree, numerics::Bound::kFree,
@@ -99,15 +109,12 @@ class SlowProblem : private numerics::SlsqpProblem {
   SlowProblem(const SlowProblem&) = delete;
   SlowProblem& operator=(const SlowProblem&) = delete;
 
-  // Solves one interval from `start` so that R(t0 + Delta_t) = target; z_guess warm-starts
-  // and is the previous interval's solution, which the collective's rate limit is measured from.
-  // target_velocity_I: where the velocity should be at the end (hold mode's objective only).
-  SlowSolution solve(
-      const SlowStart& start, const core::Vector3<double>& target_position_I,
-      const SlowControl& z_guess,
-      const core::Vector3<double>& target_velocity_I = core::Vector3<double>::Zero()) {
-    target_velocity_ = target_velocity_I;
-    SlowSolution sol = solve_square(start, target_position_I, z_guess);
+  // Solves one interval from `start` so that R(t0 + Delta_t) = target.position_I; z_guess
+  // warm-starts and is the previous interval's solution, which the collective's rate limit is
+  // measured from. The target's velocities and horizon point are hold mode's objective only.
+  SlowSolution solve(const SlowStart& start, const SlowTarget& target, const SlowControl& z_guess) {
+    target_ = target;
+    SlowSolution sol = solve_square(start, target.position_I, z_guess);
     const auto& lim = f_.model().limits();
     if (sol.status == core::SolverStatus::kConverged && lim.has_rate_limit(core::kDeltaC)) {
       core::Control previous = core::Control::Zero(), now = core::Control::Zero();
@@ -178,16 +185,18 @@ class SlowProblem : private numerics::SlsqpProblem {
  public:
   // The conditions of one interval at z, as the solver sees them: for diagnostics and tests.
   struct ConditionsAt {
-    core::Vector3<double> position_error;     // R(t1) - R_target, m
-    core::Vector3<double> end_velocity_I;     // V(t1), m/s
-    double extra = 0.0;                       // beta or psi error, rad
-    core::Vector3<double> fast_controls_bar;  // u_F_bar
+    core::Vector3<double> position_error;        // R(t1) - R_target, m
+    core::Vector3<double> end_velocity_I;        // V(t1), m/s
+    double extra = 0.0;                          // beta or psi error, rad
+    core::Vector3<double> fast_controls_bar;     // u_F_bar
+    core::Vector3<double> start_acceleration_I;  // the slow control's acceleration at t0, m/s^2
   };
   ConditionsAt conditions_at(const SlowStart& start, const core::Vector3<double>& target_position_I,
                              const SlowControl& z_guess, const SlowControl& z) {
     begin_interval(start, target_position_I, z_guess);
     const Conditions c = conditions(z);
-    return {c.position_error, c.prediction.end_velocity, c.extra, c.prediction.fast_controls_bar};
+    return {c.position_error, c.prediction.end_velocity, c.extra, c.prediction.fast_controls_bar,
+            c.prediction.start_point.acceleration};
   }
 
   // Slow states at the end of the interval from `start` with the slow control z held.
@@ -212,7 +221,7 @@ class SlowProblem : private numerics::SlsqpProblem {
   void begin_interval(const SlowStart& start, const core::Vector3<double>& target,
                       const SlowControl& z_guess) {
     start_ = start;
-    target_ = target;
+    target_position_ = target;
     guess_ = z_guess;
     evaluations_ = 0;
     cached_.values.z.setConstant(NAN);  // a new start and target: forget the cached point
@@ -225,7 +234,7 @@ class SlowProblem : private numerics::SlsqpProblem {
     c.prediction = predict_slow_states(
         [&](const core::Vector3<double>& V) { return balance_.solve(start_.position_I, V, z); },
         start_, options_);
-    c.position_error = c.prediction.end_position - target_;
+    c.position_error = c.prediction.end_position - target_position_;
     const core::Vector3<double>& v_mid = c.prediction.mid_velocity;
     // Sideslip is undefined near hover: hold the heading there.
     if (constraint_.kind == ExtraCondition::kHeading || v_mid.norm() < kSideslipMinSpeedMps) {
@@ -369,6 +378,11 @@ class SlowProblem : private numerics::SlsqpProblem {
     const double slack = 1e-9;
     if (sol.z(0) <= lower[0] + slack) sol.held_collective = numerics::Bound::kLower;
     if (sol.z(0) >= upper[0] - slack) sol.held_collective = numerics::Bound::kUpper;
+    // A demand beyond the box is a saturation even where the look-ahead stays inside it.
+    if (sol.held_collective == numerics::Bound::kFree) {
+      if (sol.unconstrained_z(0) < lower[0]) sol.held_collective = numerics::Bound::kLower;
+      if (sol.unconstrained_z(0) > upper[0]) sol.held_collective = numerics::Bound::kUpper;
+    }
     const double bound = sol.held_collective == numerics::Bound::kUpper ? upper[0] : lower[0];
     sol.held_collective_kind =
         bound == (sol.held_collective == numerics::Bound::kUpper ? lim.max(core::kDeltaC)
@@ -419,12 +433,14 @@ class SlowProblem : private numerics::SlsqpProblem {
     return out.status == core::SolverStatus::kConverged ? out.x : SlowControl::Constant(NAN);
   }
 
-  // The weighted error of one held interval, rho = (R(t1) - R_target, tau (V(t1) - V_target),
-  // w (extra-condition error)), tau = 1 / drift_bandwidth (the velocity error counts as the
-  // position error it makes one time constant later; without it the greedy position-only
-  // objective trades all the speed for height), and the u_F_bar limits as inequalities, with
-  // forward-difference Jacobians. SLSQP minimising 1/2 |rho|^2 on this is the hold of one
-  // slow interval.
+  // The weighted error of one held interval, rho = (R(t_H) - R_target(t_H), tau (V(t_H) -
+  // V_target(t_H)), w (extra-condition error)) at t_H = t0 + saturation_horizon_s (the slow
+  // control's acceleration held; looking past the interval keeps the hold from tilting toward
+  // accelerations it cannot unwind in time), tau = 1 / drift_bandwidth (the velocity error
+  // counts as the position error it makes one time constant later; without it the greedy
+  // position-only objective trades all the speed for height), and the u_F_bar limits as
+  // inequalities, with forward-difference Jacobians. SLSQP minimising 1/2 |rho|^2 on this is
+  // the hold of one slow interval.
   struct HoldProblem final : numerics::SlsqpProblem {
     // Relative step 1e-10 in z or relative change 1e-14 of the error; enough evaluations for
     // the 4 unknowns to settle on their bounds.
@@ -493,12 +509,21 @@ class SlowProblem : private numerics::SlsqpProblem {
     }
   };
 
-  // rho of HoldProblem at the conditions c (m).
+  // rho of HoldProblem at the conditions c (m): at t0 + saturation_horizon_s with the slow
+  // control's acceleration at t0 held, or at t1 for a horizon up to Delta_t.
   Eigen::Matrix<double, 7, 1> held_error(const Conditions& c) const {
     Eigen::Matrix<double, 7, 1> rho;
-    rho.head<3>() = c.position_error;
-    rho.segment<3>(3) =
-        (c.prediction.end_velocity - target_velocity_) / options_.drift_bandwidth_rad_s;
+    const double tau = 1.0 / options_.drift_bandwidth_rad_s;
+    const double H = options_.saturation_horizon_s;
+    if (H > options_.slow_step_s) {
+      const trajectory::TrajectoryPoint& p = c.prediction.start_point;
+      rho.head<3>() =
+          p.position + H * p.velocity + 0.5 * H * H * p.acceleration - target_.horizon_position_I;
+      rho.segment<3>(3) = tau * (p.velocity + H * p.acceleration - target_.horizon_velocity_I);
+    } else {
+      rho.head<3>() = c.position_error;
+      rho.segment<3>(3) = tau * (c.prediction.end_velocity - target_.velocity_I);
+    }
     rho(6) = options_.saturation_extra_weight_m_per_rad * c.extra;
     return rho;
   }
@@ -528,7 +553,7 @@ class SlowProblem : private numerics::SlsqpProblem {
   QuasiSteadyBalance<Model> balance_;
   numerics::Slsqp slsqp_;
   SlowStart start_;
-  core::Vector3<double> target_;
+  core::Vector3<double> target_position_;  // the interval's condition (as target_.position_I)
   SlowControl guess_;
   Cached cached_;
   SlowJacobians jacobians_;
@@ -538,7 +563,7 @@ class SlowProblem : private numerics::SlsqpProblem {
   Conditions found_conditions_;
   int evaluations_ = 0;
   std::optional<HoldProblem> hold_;  // its optimizer only once an interval needs it
-  core::Vector3<double> target_velocity_ = core::Vector3<double>::Zero();
+  SlowTarget target_;                // of the interval being solved
 };
 
 }  // namespace tss::inverse

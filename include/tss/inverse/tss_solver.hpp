@@ -7,6 +7,7 @@
 //  - the paper's scheme: the whole slow solution on the ideal trajectory, then the fast
 //    problem, then the open-loop verifying simulation.
 // Both return open-loop control histories.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -98,6 +99,29 @@ class TssSolver {
  private:
   using Dynamics = sim::CountedDynamics<Model>;
 
+  // Where the interval from t0 should take the slow states that start at `start`: the desired
+  // path at t1 (and at t0 + saturation_horizon_s, the hold's objective), plus what is left of
+  // the error at t0 after a critically damped decay (none when the start is on the path).
+  SlowTarget slow_target(double t0, const SlowStart& start) const {
+    const auto des0 = desired_.at(t0);
+    const core::Vector3<double> e0 = start.position_I - des0.position,
+                                e_dot0 = start.velocity_I - des0.velocity;
+    const double w = options_.drift_bandwidth_rad_s;
+    SlowTarget target;
+    const double dt = options_.slow_step_s;
+    const auto des1 = desired_.at(t0 + dt);
+    target.position_I = des1.position + detail::critically_damped(e0, e_dot0, w, dt);
+    target.velocity_I = des1.velocity + detail::critically_damped_rate(e0, e_dot0, w, dt);
+    // Past the end of the maneuver the path goes on at its final velocity.
+    const double h = options_.saturation_horizon_s;
+    const double t_h = std::min(t0 + h, desired_.duration_s());
+    const auto des_h = desired_.at(t_h);
+    target.horizon_position_I = des_h.position + (t0 + h - t_h) * des_h.velocity +
+                                detail::critically_damped(e0, e_dot0, w, h);
+    target.horizon_velocity_I = des_h.velocity + detail::critically_damped_rate(e0, e_dot0, w, h);
+    return target;
+  }
+
   AttitudeFilter make_filter(const State& x0) const {
     AttitudeFilter filter(options_.attitude_filter_frequency_rad_s,
                           options_.attitude_filter_damping, options_.attitude_filter_lead);
@@ -126,17 +150,8 @@ class TssSolver {
     auto solve_interval = [&](int i, const SlowStart& start, const SlowControl& guess,
                               SlowControl& z) {
       const double t0 = i * dt;
-      const auto des0 = desired_.at(t0), des1 = desired_.at(t0 + dt);
-      const core::Vector3<double> e0 = start.position_I - des0.position,
-                                  e_dot0 = start.velocity_I - des0.velocity;
-      const double w = options_.drift_bandwidth_rad_s;
-
-      const core::Vector3<double> target =
-          des1.position + detail::critically_damped(e0, e_dot0, w, dt);
-      const core::Vector3<double> target_velocity =
-          des1.velocity + detail::critically_damped_rate(e0, e_dot0, w, dt);
       const double c0 = phase_seconds_now();
-      const SlowSolution sol = slow.solve(start, target, guess, target_velocity);
+      const SlowSolution sol = slow.solve(start, slow_target(t0, start), guess);
       result.stats.slow.cpu_seconds += phase_seconds_now() - c0;
       result.stats.slow_evaluations += sol.iterations;
       result.slow.push_back(
@@ -195,9 +210,8 @@ class TssSolver {
     for (int i = 0; i < intervals; ++i) {
       const double t0 = i * dt;
       const auto des0 = desired_.at(t0);
-      const auto des1 = desired_.at(t0 + dt);
-      const SlowSolution sol =
-          slow.solve({des0.position, des0.velocity}, des1.position, z_prev, des1.velocity);
+      const SlowStart start{des0.position, des0.velocity};
+      const SlowSolution sol = slow.solve(start, slow_target(t0, start), z_prev);
       result.stats.slow_evaluations += sol.iterations;
       result.slow.push_back(
           {t0, sol.z, sol.fast_controls_bar, sol.position_residual_m, sol.iterations});
