@@ -3,6 +3,7 @@
 #include <map>
 #include <string>
 
+#include "tss/analysis/compiled_models.hpp"  // trim and analysis compiled once
 #include "tss/core/units.hpp"
 #include "tss/io/model_file.hpp"
 

@@ -367,9 +367,11 @@ TEST(HelisimModelFile, BadFilesGiveLocatedErrors) {
                 ": main_rotor.radius_m: must be positive, got -4.91");
   // An inertia that no body has (Ixz^2 > Ixx Izz).
   const std::string inertia = replaced(good, "Ixz: 660.0", "Ixz: 3000.0");
-  EXPECT_NE(load_error(inertia).find(":" + std::to_string(line_of(inertia, "inertia_kgm2")) +
-                                     ": inertia_kgm2: Ixx * Izz must exceed Ixz^2"),
-            std::string::npos)
+  // (A named line number: GCC 12 sees a false array-bounds overflow in ":" + a temporary.)
+  const std::string inertia_line = std::to_string(line_of(inertia, "inertia_kgm2"));
+  EXPECT_NE(
+      load_error(inertia).find(":" + inertia_line + ": inertia_kgm2: Ixx * Izz must exceed Ixz^2"),
+      std::string::npos)
       << load_error(inertia);
   // Unknown keys and wrong kinds.
   EXPECT_NE(load_error(replaced(good, "  blade_count: 4\n", "  blade_count: 4\n  blades: 4\n"))

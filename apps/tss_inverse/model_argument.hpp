@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "tss/analysis/compiled_models.hpp"  // trim and analysis compiled once
 #include "tss/io/any_model.hpp"
 #include "tss/io/model_file.hpp"
 

@@ -6,3 +6,4 @@
 namespace tss::inverse {
 TSS_SOLVERS_FOR_MODEL(, model::LinearAeroModel)
 }  // namespace tss::inverse
+TSS_ANALYSIS_FOR_MODEL(, tss::model::LinearAeroModel)

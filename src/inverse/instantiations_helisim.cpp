@@ -5,3 +5,4 @@
 namespace tss::inverse {
 TSS_SOLVERS_FOR_MODEL(, QuasiStaticHelisim)
 }  // namespace tss::inverse
+TSS_ANALYSIS_FOR_MODEL(, tss::inverse::QuasiStaticHelisim)

@@ -4,6 +4,7 @@
 // Helisim-level nonlinear model with quasi-static and dynamic inflow. Including this instead
 // of solve.hpp saves a translation unit that flies one of them from compiling the solvers
 // again. Any other model is compiled where it is used, from solve.hpp alone.
+#include "tss/analysis/compiled_models.hpp"
 #include "tss/inverse/solve.hpp"
 #include "tss/model/helisim/helisim_model.hpp"
 #include "tss/model/linear_aero_model.hpp"
