@@ -60,7 +60,7 @@ def case_row(result: Result) -> dict[str, Any]:
         "message": result.message,
         "saturated_control": control,
         "saturation_limit": limit,
-        "saturation_time_s": math.nan if at is None else at,
+        "saturation_time_s": _number_or_nan(at),
         "max_error_m": report["max_position_error_m"],
         "final_error_m": report["final_position_error_m"],
         "recovery_time_s": _number_or_nan(report.get("recovery_time_s")),
