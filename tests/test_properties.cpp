@@ -9,19 +9,25 @@
 //  - a run that is ok has finite states, controls within their limits and end time = the
 //    maneuver's duration; a run that is not ok says why, and its flight ends at or before
 //    the failure it states;
-//  - every case ends within a time bound.
+//  - every case's work is bounded: its derivative evaluations within a set-up allowance plus
+//    the method's known cost per simulated second (work_of; never a wall-clock time, which
+//    depends on the machine).
+// The suite's cost is planned by the generator, which draws the solver first: an hour of
+// flight (the longest valid duration) only on the linear models in stop mode with RK4, and a
+// short stated duration for LO and the integration method held on a nonlinear model (the
+// expensive pairs). TSS_PROPERTY_PROFILE=1 prints each case's work and CPU time.
 // A failing case is shrunk (keys dropped one at a time while it still fails) and printed as
 // the smallest maneuver file that fails, ready to paste into a regression test.
 // TSS_PROPERTY_CASES sets the number of cases (default 1000; the asan pass runs fewer).
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
@@ -85,48 +91,83 @@ class Generator {
  public:
   explicit Generator(unsigned seed) : rng_(seed) {}
 
+  // The solver is drawn first, so that the maneuver can be sized for its cost: the suite's
+  // cost is planned (see kLongValidDurationS and CappedDuration below), not left to chance.
   std::vector<Entry> maneuver() {
+    std::vector<Entry> solver;
+    const std::string method = pick({"tss", "tss", "lo", "integration"});
+    solver.push_back({"solver", "method", method});
+    if (chance(0.3)) solver.push_back({"solver", "drift_correction", pick({"true", "false"})});
+    const bool cvode = chance(0.1) && pick({"rk4", "cvode"}) == std::string("cvode");
+    if (cvode || chance(0.05)) solver.push_back({"solver", "integrator", cvode ? "cvode" : "rk4"});
+    if (chance(0.15)) solver.push_back({"solver", "slow_step", pick({"0.125", "0.25", "0.5", "0.3"})});
+    if (chance(0.1)) solver.push_back({"solver", "lo_delay", pick({"0.25", "0.5", "0.3", "0"})});
+    if (chance(0.1)) solver.push_back({"solver", "jacobian_update", pick({"carried", "fresh"})});
+    const std::string saturation =
+        chance(0.3) ? pick({"stop", "hold", "hold", "clamp"}) : std::string("stop");
+    if (saturation != "stop" || chance(0.05)) solver.push_back({"solver", "saturation", saturation});
+    const bool hold = saturation == "hold";
+
     std::vector<Entry> e;
     // The linear tables twice as often as the nonlinear models (whose solves cost 14 times more).
     e.push_back({"model", "builtin",
                  pick({"bo105", "lynx", "puma", "bo105", "lynx", "puma", "bo105_nonlinear",
                        "lynx_nonlinear", "puma_nonlinear"})});
+    const bool nonlinear = e.back().value.find("nonlinear") != std::string::npos;
     if (chance(0.2)) e.push_back({"model", "trim_speed", number(0.0, 60.0)});
-    const std::string kind = pick({"hurdle_hop", "slalom", "side_step", "turn"});
+    // An hour of flight (the longest valid duration) only where it costs under a second of CPU:
+    // the linear models in stop mode with RK4 (CVODE costs 30 times more; hold mode 10-50).
+    const bool long_allowed = !nonlinear && !cvode && !hold;
+    // LO and the integration method held at the limits on a nonlinear model cost up to 0.9 s
+    // of CPU per simulated second (measured: 40 times the rest): their maneuvers always state
+    // a short duration, so that kinds with a `duration` key are drawn.
+    const bool capped = nonlinear && hold && method != "tss";
+    const std::string kind =
+        capped ? "side_step" : pick({"hurdle_hop", "slalom", "side_step", "turn"});
     e.push_back({"trajectory", "kind", kind});
     if (kind == "turn" && chance(0.5))
       e.push_back({"trajectory", "direction", pick({"left", "right", "up"})});
+    if (capped) {  // a side-step of at most 7 s whose parts fit (so that it is flown)
+      const double start = uniform(0.0, 1.0), step = uniform(2.0, 4.0);
+      e.push_back({"trajectory", "start", text_of(start)});
+      e.push_back({"trajectory", "step_duration", text_of(step)});
+      e.push_back({"trajectory", "duration", text_of(start + step + uniform(0.0, 2.0))});
+    }
     for (const auto& [key, lo, hi] : parameters_of(kind)) {
-      if (chance(0.5)) e.push_back({"trajectory", key, number(lo, hi)});
+      const bool set_above = capped && std::string(key) != "distance" && std::string(key) != "altitude";
+      if (!set_above && chance(0.5)) e.push_back({"trajectory", key, number(lo, hi, long_allowed)});
     }
     if (chance(0.3)) {
       e.push_back({"constraint", chance(0.5) ? "sideslip_deg" : "heading_deg", number(-10, 10)});
     }
-    e.push_back({"solver", "method", pick({"tss", "tss", "lo", "integration"})});
-    if (chance(0.3)) e.push_back({"solver", "drift_correction", pick({"true", "false"})});
-    if (chance(0.1)) e.push_back({"solver", "integrator", pick({"rk4", "cvode"})});
-    if (chance(0.15)) e.push_back({"solver", "slow_step", pick({"0.125", "0.25", "0.5", "0.3"})});
-    if (chance(0.1)) e.push_back({"solver", "lo_delay", pick({"0.25", "0.5", "0.3", "0"})});
-    if (chance(0.1)) e.push_back({"solver", "jacobian_update", pick({"carried", "fresh"})});
-    if (chance(0.3)) e.push_back({"solver", "saturation", pick({"stop", "hold", "hold", "clamp"})});
+    e.insert(e.end(), solver.begin(), solver.end());
     return e;
   }
 
  private:
-  bool chance(double p) { return std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < p; }
+  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
+  static std::string text_of(double value) {
+    std::ostringstream s;
+    s << value;
+    return s.str();
+  }
+  bool chance(double p) { return uniform(0.0, 1.0) < p; }
   std::string pick(std::initializer_list<const char*> options) {
     std::uniform_int_distribution<std::size_t> d(0, options.size() - 1);
     return *(options.begin() + d(rng_));
   }
-  // Mostly inside [lo, hi]; sometimes zero, negative, huge, tiny or non-finite.
-  std::string number(double lo, double hi) {
+  // Mostly inside [lo, hi]; sometimes zero, negative, huge, tiny or non-finite, or (where the
+  // run is cheap) 3600, the longest valid duration: an hour of flight.
+  std::string number(double lo, double hi, bool long_allowed = false) {
     const double u = std::uniform_real_distribution<double>(0.0, 1.0)(rng_);
     if (u < 0.70) {
       std::ostringstream s;
       s << std::uniform_real_distribution<double>(lo, hi)(rng_);
       return s.str();
     }
-    return pick({"0", "-1", "-50", "1e6", "1e12", "1e-9", ".nan", ".inf", "-.inf", "3600"});
+    const std::string special =
+        pick({"0", "-1", "-50", "1e6", "1e12", "1e-9", ".nan", ".inf", "-.inf", "3600"});
+    return special == "3600" && !long_allowed ? "1e6" : special;
   }
   std::mt19937 rng_;
 };
@@ -135,7 +176,22 @@ struct Verdict {
   bool holds = true;
   std::string why;
   enum class Outcome { kRejected, kFlownOk, kFlownNotOk } outcome = Outcome::kRejected;
+  std::vector<std::string> classes;  // what was flown (method, model kind, ...): coverage
 };
+
+// The classes of flown cases the generator must reach: every method on the linear and the
+// nonlinear models, in stop and in hold mode, the paper's scheme and CVODE.
+std::vector<std::string> classes_of(const io::Maneuver& m) {
+  const std::string method = inverse::to_string(m.solver.method);
+  const std::string kind = m.nonlinear.has_value() ? "nonlinear" : "linear";
+  const std::string mode =
+      m.solver.tss.saturation == inverse::SaturationMode::kHold ? "hold" : "stop";
+  std::vector<std::string> c = {method + " " + kind + " " + mode};
+  if (m.solver.method == inverse::Method::kTss && !m.solver.tss.drift_correction)
+    c.push_back("tss paper scheme");
+  if (m.solver.tss.verification_integrator == sim::Integrator::kCvode) c.push_back("cvode");
+  return c;
+}
 
 bool names_a_field_of(const std::string& message, const std::string& text) {
   // "section.key..." with the key or the section present in the file, or a message about
@@ -154,12 +210,46 @@ bool names_a_field_of(const std::string& message, const std::string& text) {
          message.find("unknown key") != std::string::npos;
 }
 
-constexpr double kTimeBoundS = 20.0;  // per case, generous for the sanitizer build
+// The work a run may take, counted in derivative evaluations (never a wall-clock time, which
+// depends on the machine): a set-up allowance (the trim and the first interval's attempts,
+// measured at most 14 256 for a run that fails at once) plus a rate in forward simulations (one
+// RK4 flight of the maneuver: 4 evaluations per integration step) per simulated second. The
+// methods' known costs (README, Benchmarks): TSS 3.5-5 on the paper's maneuvers, 13 with fresh
+// Jacobians; LO 20-22 at its default look-ahead, which sets its cost (delta_tau / delta_t
+// integrations of a step per Newton iteration); the integration method about 8. The generator's
+// odd settings cost more, and hold mode more again (the box-constrained Gauss-Newton iterates
+// up to its limit, 30 iterations, in every step whose demand is beyond the box: the dearest
+// case, the integration method held on the nonlinear Lynx, took 344 forward simulations per
+// simulated second). Measured over the 1000 cases, the largest share of its cap a case used
+// (`TSS_PROPERTY_PROFILE=1`): TSS 0.33 in stop mode, 0.19 in hold; LO 0.14 and 0.18;
+// integration 0.41 and 0.58. The caps catch a solver that loops without bound; a change that
+// makes a method several times dearer fails here and must say why.
+constexpr double kSetUpEvaluations = 50000.0;
+constexpr double kTssRateCap = 60.0;
+constexpr double kStepRateCap = 25.0;  // LO and integration, per look-ahead step
+constexpr double kHoldFactor = 20.0;   // hold mode: every cap times this
+
+struct Work {
+  double evaluations = 0.0;
+  double cap = 0.0;
+};
+
+Work work_of(const io::Maneuver& m, const inverse::InverseResult& r) {
+  const double evaluations_per_forward_second = 4.0 / m.solver.tss.integration_step_s;
+  const double look_ahead_steps =  // the integration method looks one step ahead
+      m.solver.method == inverse::Method::kLo
+          ? std::max(1.0, m.solver.lo_delay_s / m.solver.tss.fast_step_s())
+          : 1.0;
+  double rate = m.solver.method == inverse::Method::kTss ? kTssRateCap
+                                                          : kStepRateCap * look_ahead_steps;
+  if (m.solver.tss.saturation == inverse::SaturationMode::kHold) rate *= kHoldFactor;
+  return {static_cast<double>(r.stats.rhs_total()),
+          kSetUpEvaluations + rate * evaluations_per_forward_second * r.end_time_s};
+}
 
 Verdict check(const std::vector<Entry>& entries) {
   const std::string text = text_of(entries);
   const int lines = static_cast<int>(std::count(text.begin(), text.end(), '\n'));
-  const auto t0 = std::chrono::steady_clock::now();
   Verdict v;
   auto fail = [&](const std::string& why) {
     v.holds = false;
@@ -188,9 +278,16 @@ Verdict check(const std::vector<Entry>& entries) {
   } catch (const std::exception& e) {
     return fail(std::string("solve threw ") + e.what());
   }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (seconds > kTimeBoundS) return fail("took " + std::to_string(seconds) + " s");
+  const Work work = work_of(m, r);
+  if (std::getenv("TSS_PROPERTY_PROFILE")) {  // the cost of each case, to plan the suite's
+    std::printf("work %s %s%s: %.1f s flown, %.0f evaluations (cap %.0f), %.3f s CPU\n",
+                inverse::to_string(m.solver.method), io::model_name(io::make_any_model(m)).c_str(),
+                m.solver.tss.saturation == inverse::SaturationMode::kHold ? " hold" : "",
+                r.end_time_s, work.evaluations, work.cap, r.stats.cpu_total());
+  }
+  if (work.evaluations > work.cap)
+    return fail("work: " + std::to_string(work.evaluations) + " derivative evaluations, cap " +
+                std::to_string(work.cap));
   const double T = m.trajectory->duration_s();
   if (r.ok()) {
     for (const auto& x : r.flown.state)
@@ -202,8 +299,10 @@ Verdict check(const std::vector<Entry>& entries) {
       return fail("ok run ends at " + std::to_string(r.end_time_s) + " of " + std::to_string(T));
     if (!std::isfinite(r.metrics.max_position_error_m)) return fail("ok run, non-finite error");
     v.outcome = Verdict::Outcome::kFlownOk;
+    v.classes = classes_of(m);
   } else {
     v.outcome = Verdict::Outcome::kFlownNotOk;
+    v.classes = classes_of(m);
     if (r.message.empty()) return fail("not ok without a message");
     if (!r.flown.time_s.empty() && std::isfinite(r.failure_time_s) &&
         r.flown.time_s.back() > r.failure_time_s + 1e-9)
@@ -303,6 +402,7 @@ TEST(Properties, EveryGeneratedManeuverGetsAClearAnswer) {
   Generator generate(20261214);
   const int n = case_count();
   int count[3] = {0, 0, 0};  // rejected, flown ok, flown not ok
+  std::map<std::string, int> flown;  // per class of classes_of
   for (int i = 0; i < n; ++i) {
     const std::vector<Entry> entries = generate.maneuver();
     const Verdict v = check(entries);
@@ -315,6 +415,7 @@ TEST(Properties, EveryGeneratedManeuverGetsAClearAnswer) {
       continue;
     }
     ++count[static_cast<int>(v.outcome)];
+    for (const auto& c : v.classes) ++flown[c];
     // Every 20th case also through the command (a process each: the cost of a run is there).
     if (i % 20 == 0) {
       const Verdict c = check_command(entries, v, i);
@@ -330,6 +431,19 @@ TEST(Properties, EveryGeneratedManeuverGetsAClearAnswer) {
   EXPECT_GT(count[2], n / 50) << "files flown to a stated failure";
   std::printf("%d cases: %d rejected, %d flown ok, %d flown to a stated failure\n", n, count[0],
               count[1], count[2]);
+  // ... and flies every method on both kinds of model in both modes, the paper's scheme and
+  // CVODE (the full run; a few cases cannot reach them all).
+  if (n >= 1000) {
+    for (const char* method : {"tss", "lo", "integration"})
+      for (const char* kind : {"linear", "nonlinear"})
+        for (const char* mode : {"stop", "hold"}) {
+          const std::string c = std::string(method) + " " + kind + " " + mode;
+          EXPECT_GT(flown[c], 0) << "no case flew " << c;
+        }
+    EXPECT_GT(flown["tss paper scheme"], 0);
+    EXPECT_GT(flown["cvode"], 0);
+  }
+  for (const auto& [c, k] : flown) std::printf("  flown %s: %d\n", c.c_str(), k);
 }
 
 // The shrinker finds the smallest failing file for a property that is known to fail: a

@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """Runs tss_inverse on the shipped maneuvers and prints the README's result tables (Markdown).
 
-Usage: python3 tools/results_table.py [BUILD_DIR] [--nonlinear]   (default build/release;
-needs only the standard library). Each figure is read from the command's JSON report.
---nonlinear prints only the README's nonlinear-model table (the paper's maneuvers on the
-Helisim-level models, three methods).
+Usage: python3 tools/results_table.py [BUILD_DIR] [--SECTION ...]   (default build/release;
+needs only the standard library). Each figure is read from the command's JSON report. With no
+section every table is printed, each after its name; --bo105, --bo105-paper, --vehicles,
+--attitude-filter, --attitude-filter-vehicles, --attitude-filter-lead, --methods, --lo-delay,
+--fast-control-forces and --nonlinear (the paper's maneuvers on the Helisim-level models,
+three methods) print one each: the README's blocks, checked by tools/doc_figures.py.
 """
 import json
 import pathlib
@@ -79,7 +81,6 @@ HEADER = ("| {} | status | max error (m) | final error (m) | peak p/q/r (deg/s) 
 
 
 def nonlinear():
-    print("\n**Nonlinear Helisim-level models: drift-corrected TSS (default), the paper's scheme and LO**\n")
     print(HEADER.format("vehicle / maneuver / method"))
     for heli in ["bo105_nonlinear", "lynx_nonlinear", "puma_nonlinear"]:
         maneuvers = MANEUVERS if heli == "bo105_nonlinear" else ["hurdle_hop", "side_step", "slalom_sideslip", "turn_left_40s"]
@@ -89,24 +90,22 @@ def nonlinear():
                 print(row(f"{heli} {m} {label}", r, code))
 
 
-def main():
-    if "--nonlinear" in sys.argv:
-        nonlinear()
-        return
-    for scheme, args in [("drift-corrected (default)", []), ("paper scheme (--no-drift-correction)",
-                                                               ["--no-drift-correction"])]:
-        print(f"\n**Bo-105, {scheme}**\n")
-        print(HEADER.format("maneuver"))
-        for m in MANEUVERS:
-            r, code = run(variant(m), m, *args)
-            print(row(m, r, code))
-    print("\n**Across vehicles, drift-corrected**\n")
+def bo105(args):
+    print(HEADER.format("maneuver"))
+    for m in MANEUVERS:
+        r, code = run(variant(m), m, *args)
+        print(row(m, r, code))
+
+
+def vehicles():
     print(HEADER.format("vehicle / maneuver"))
     for heli in ["bo105", "lynx", "puma"]:
         for m in ["hurdle_hop", "side_step", "slalom_sideslip", "turn_left_40s"]:
             r, code = run(variant(m, model=heli), m)
             print(row(f"{heli} {m}", r, code))
-    print("\n**Attitude-command filter (omega_n, zeta = 1), Bo-105**\n")
+
+
+def attitude_filter():
     print("| maneuver | scheme | omega_n (rad/s) | lag 2 zeta/omega_n (s) | max error (m) | final error (m) | peak p/q/r (deg/s) |")
     print("|---|---|---|---|---|---|---|")
     for m in ["hurdle_hop", "slalom_sideslip", "side_step", "turn_left_20s"]:
@@ -117,7 +116,9 @@ def main():
                 status = "" if r["status"] == "ok" else f" ({r['status']})"
                 print(f"| {m} | {scheme} | {wn} | {2 / wn:.3f} | {r['max_position_error_m']:.2f}{status} | "
                       f"{r['final_position_error_m']:.2f} | {rates} |")
-    print("\n**Attitude-command filter across vehicles, drift-corrected hurdle-hop and side-step**\n")
+
+
+def attitude_filter_vehicles():
     print("| vehicle | omega_n (rad/s) | hurdle-hop max error (m) | side-step max error (m) |")
     print("|---|---|---|---|")
     for heli in ["bo105", "lynx", "puma"]:
@@ -128,7 +129,9 @@ def main():
                 cells.append(f"{r['max_position_error_m']:.2f}" + ("" if r["status"] == "ok" else
                              f" ({r['status']} at {r['failure_time_s']:.1f} s)"))
             print(f"| {heli} | {wn} | {cells[0]} | {cells[1]} |")
-    print("\n**Attitude-filter lead (solver.attitude_filter_lead), shipped files**\n")
+
+
+def attitude_filter_lead():
     print("| vehicle | maneuver | scheme | lead | status | max error (m) | final error (m) | rates last 2 s (deg/s) |")
     print("|---|---|---|---|---|---|---|---|")
     for heli in ["bo105", "puma"]:
@@ -140,13 +143,16 @@ def main():
                     status = r["status"] if r["status"] == "ok" else f"{r['status']} at {r['failure_time_s']:.1f} s"
                     print(f"| {heli} | {m} | {scheme} | {lead} | {status} | {r['max_position_error_m']:.2f} | "
                           f"{r['final_position_error_m']:.2f} | {max(r['final_rates_deg_s']):.2f} |")
-    print("\n**Methods side by side (Bo-105): two-timescale vs local optimization (lo, delta_tau = 0.5 s) "
-          "vs integration (outputs at the end of each 1/16 s step)**\n")
+
+
+ENDS = {"hurdle_hop": 21.0, "slalom_sideslip": 35.0, "side_step": 11.0}
+
+
+def methods():
     print("| maneuver | method | status | max error (m) | final error (m) | peak p/q/r (deg/s) | "
           "sign changes (1/s) | CPU (ms) | derivative evaluations | after the maneuver: roll amplitude (deg) / period (s) | yaw amplitude (deg) / period (s) |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
-    ends = {"hurdle_hop": 21.0, "slalom_sideslip": 35.0, "side_step": 11.0}
-    for m, t_end in ends.items():
+    for m, t_end in ENDS.items():
         for method in ["tss", "lo", "integration"]:
             r, code, cols = run(variant(m), m, "--method", method, with_csv=True)
             status = r["status"] if r["status"] == "ok" else f"{r['status']} at {r['failure_time_s']:.2f} s"
@@ -156,17 +162,21 @@ def main():
             print(f"| {m} | {method} | {status} | {r['max_position_error_m']:.3f} | {r['final_position_error_m']:.3f} | "
                   f"{rates} | {max(r['control_sign_changes_per_s']):.2f} | {r['cpu_seconds'] * 1e3:.1f} | "
                   f"{r['rhs_evaluations']} | {ra:.4f} / {rp} | {ya:.4f} / {yp} |")
-    print("\n**LO look-ahead delta_tau (Bo-105)**\n")
+
+
+def lo_delay():
     print("| maneuver | delta_tau (s) | status | max error (m) | sign changes (1/s) | roll amplitude after (deg) / period (s) | CPU (ms) |")
     print("|---|---|---|---|---|---|---|")
-    for m, t_end in ends.items():
+    for m, t_end in ENDS.items():
         for tau in [0.0625, 0.125, 0.25, 0.5, 1.0]:
             r, code, cols = run(variant(m, f"lo_delay: {tau}"), m, "--method", "lo", with_csv=True)
             status = r["status"] if r["status"] == "ok" else f"{r['status']} at {r['failure_time_s']:.2f} s"
             ra, rp = oscillation(cols, "phi_deg", t_end + 1.0)
             print(f"| {m} | {tau} | {status} | {r['max_position_error_m']:.3f} | "
                   f"{max(r['control_sign_changes_per_s']):.2f} | {ra:.4f} / {rp} | {r['cpu_seconds'] * 1e3:.1f} |")
-    print("\n**Fast-control forces in the slow problem (paper scheme, Bo-105; the paper's Fig. 10)**\n")
+
+
+def fast_control_forces():
     print("| maneuver | u_F_bar forces | max error (m) | final error (m) | rates last 2 s (deg/s) |")
     print("|---|---|---|---|---|")
     for m in ["turn_left_40s", "turn_right_40s", "turn_left_20s", "turn_right_20s"]:
@@ -175,6 +185,30 @@ def main():
             r, code = run(text, m, "--no-drift-correction")
             print(f"| {m} | {label} | {r['max_position_error_m']:.2f} | {r['final_position_error_m']:.2f} | "
                   f"{max(r['final_rates_deg_s']):.2f} |")
+
+
+SECTIONS = {
+    "bo105": lambda: bo105([]),
+    "bo105-paper": lambda: bo105(["--no-drift-correction"]),
+    "vehicles": vehicles,
+    "attitude-filter": attitude_filter,
+    "attitude-filter-vehicles": attitude_filter_vehicles,
+    "attitude-filter-lead": attitude_filter_lead,
+    "methods": methods,
+    "lo-delay": lo_delay,
+    "fast-control-forces": fast_control_forces,
+    "nonlinear": nonlinear,
+}
+
+
+def main():
+    chosen = [a.removeprefix("--") for a in sys.argv[1:] if a.startswith("--")]
+    for name in chosen or SECTIONS:
+        if name not in SECTIONS:
+            sys.exit(f"results_table.py: unknown section --{name} (known: --{', --'.join(SECTIONS)})")
+        if not chosen:
+            print(f"\n--{name}\n")
+        SECTIONS[name]()
 
 
 if __name__ == "__main__":

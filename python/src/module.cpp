@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "run.hpp"
+#include "tss/core/state.hpp"
 #include "tss/inverse/summary.hpp"
 #include "tss/io/model_file.hpp"
 
@@ -90,6 +91,15 @@ std::string csv_text(const Run& run) {
 
 NB_MODULE(_core, m) {
   m.doc() = "Compiled core of tss_inverse (use the tss_inverse package, not this module)";
+  // The library's own names of the state and control entries (tss/core/state.hpp): the
+  // package's STATE_NAMES and CONTROL_NAMES are these, never a copy.
+  auto names = [](const auto& table) {
+    nb::list list;
+    for (const std::string_view name : table) list.append(nb::str(name.data(), name.size()));
+    return nb::tuple(list);
+  };
+  m.attr("STATE_NAMES") = names(tss::core::kStateNames);
+  m.attr("CONTROL_NAMES") = names(tss::core::kControlNames);
   m.def("set_data_directory", &tss::io::set_data_directory, nb::arg("directory"),
         "Where the shipped models are (the package's data/).");
   m.def("solve", &solve, nb::arg("text"), nb::arg("label"), nb::arg("base_directory"),
@@ -132,7 +142,7 @@ NB_MODULE(_core, m) {
                      return std::vector<double>(x.data(), x.data() + x.size());
                    })
       .def("table", &table, "(column names, rows x columns array): the CSV's values")
-      .def("states", &states, "the 12 rigid-body states per sample (SI units, rad)")
+      .def("states", &states, "the 12 rigid-body states per sample (STATE_NAMES; SI units, rad)")
       .def("model_states", &model_states, "the model's internal states per sample")
       .def("csv_text", &csv_text, nb::call_guard<nb::gil_scoped_release>())
       .def("report_json", [](const Run& r) { return tss::io::report_json(r.description()); })

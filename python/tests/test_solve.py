@@ -2,6 +2,8 @@
 same errors; arrays against the CSV and the definitions they claim."""
 
 import json
+import os
+import re
 import subprocess
 
 import numpy as np
@@ -9,7 +11,7 @@ import pytest
 import yaml
 
 import tss_inverse
-from conftest import HOP, MANEUVERS, SATURATION
+from conftest import HOP, MANEUVERS, ROOT, SATURATION
 
 # Report fields that are measurements of the run, not results.
 TIMING_FIELDS = {"cpu_seconds", "cpu_seconds_slow", "cpu_seconds_fast", "cpu_seconds_verification"}
@@ -181,34 +183,69 @@ def test_trim_and_analyze_are_the_commands_subcommands():
         tss_inverse.trim("no_such_helicopter")
 
 
-def test_a_solve_releases_the_gil():
-    # While one thread solves, this one keeps counting. With the GIL held through the C++ call
-    # it could count only in the gaps between solves; released, it counts at its own pace.
-    import threading
-    import time
+GIL_PROBE = """
+import os, sys, threading
+import tss_inverse
+fifo, model = sys.argv[1], sys.argv[2]
+maneuver = {"model": {"file": fifo}, "trajectory": {"kind": "hurdle_hop"}}
+results = []
+worker = threading.Thread(target=lambda: results.append(tss_inverse.solve(maneuver)))
+worker.start()
+# The solve opens and reads the model file, a named pipe, inside the compiled call; this thread
+# writes the model into the pipe. It can only do so while the solve has released the GIL:
+# held, the solve waits for the writer and the writer for the GIL, for ever.
+with open(fifo, "w") as pipe:
+    pipe.write(open(model).read())
+worker.join()
+print(results[0].status)
+"""
 
-    def count_for(seconds):
-        n, end = 0, time.perf_counter() + seconds
-        while time.perf_counter() < end:
-            n += 1
-        return n / seconds
 
-    alone = count_for(0.1)  # counts per second with nothing else running
-    done = threading.Event()
-    spans = []
+def test_a_solve_releases_the_gil(tmp_path):
+    # Decided by what can happen, not by how fast: no clock in the assertion. The timeout is
+    # only a guard that turns the deadlock of a held GIL into a failure instead of a hang (the
+    # probe itself waits for nothing once the GIL is released; it takes well under a second).
+    import sys
 
-    def solves():
-        t0 = time.perf_counter()
-        for _ in range(10):
-            tss_inverse.solve(MANEUVERS[1])
-        spans.append(time.perf_counter() - t0)
-        done.set()
+    fifo = tmp_path / "model.yaml"
+    os.mkfifo(fifo)
+    model = ROOT / "data" / "models" / "bo105.yaml"
+    try:
+        done = subprocess.run([sys.executable, "-c", GIL_PROBE, str(fifo), str(model)],
+                              capture_output=True, text=True, timeout=600)
+    except subprocess.TimeoutExpired:
+        pytest.fail("the solve kept the GIL while reading its model file (deadlock)")
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "ok"
 
-    worker = threading.Thread(target=solves)
-    count = 0
-    worker.start()
-    while not done.is_set():
-        count += 1
-    worker.join()
-    # Measured: 0.9-1.6 of the solo rate released, 0.26 with the GIL held through the call.
-    assert count > 0.6 * alone * spans[0], (count, alone, spans)
+
+def test_state_and_control_names_are_the_librarys(tmp_path):
+    # One source of truth: the compiled module's names are the header's table...
+    header = (ROOT / "include" / "tss" / "core" / "state.hpp").read_text()
+    for table, names in (("kStateNames", tss_inverse.STATE_NAMES),
+                         ("kControlNames", tss_inverse.CONTROL_NAMES)):
+        found = re.search(table + r" = \{(.*?)\};", header, re.S)
+        assert found, table
+        assert names == tuple(re.findall(r'"(\w+)"', found.group(1)))
+    assert tss_inverse.STATE_NAMES[:3] == ("V_N", "V_E", "V_D")
+    # ... and each name means what the CSV column of that name says. The slalom banks and
+    # turns (psi over 10 deg), so body-axis velocities would not pass the velocity check.
+    result = tss_inverse.solve(ROOT / "data" / "maneuvers" / "slalom_sideslip.yaml")
+    assert result.ok, result.message
+    x, t = result.states, result.time
+    assert np.ptp(result.column("psi_deg")) > 10.0
+    for i, name in enumerate(tss_inverse.STATE_NAMES):
+        if name.startswith("R_"):
+            assert np.abs(x[:, i] - result.column(name)).max() < 1e-6, name
+        elif name in ("phi", "theta", "psi"):
+            assert np.abs(np.degrees(x[:, i]) - result.column(name + "_deg")).max() < 1e-5, name
+        elif name in ("p", "q", "r"):
+            assert np.abs(np.degrees(x[:, i]) - result.column(name + "_deg_s")).max() < 1e-5, name
+        else:  # V_N, V_E, V_D: the time derivative of R_N, R_E, R_D (central differences)
+            position = result.column("R_" + name[2])
+            rate = (position[2:] - position[:-2]) / (t[2:] - t[:-2])
+            assert np.abs(rate - x[1:-1, i]).max() < 0.02, name
+    speed = np.linalg.norm(x[:, :3], axis=1)
+    assert np.abs(speed - result.column("V")).max() < 1e-5
+    for i, name in enumerate(tss_inverse.CONTROL_NAMES):
+        assert np.abs(result.controls[:, i] - result.column(name)).max() == 0.0, name

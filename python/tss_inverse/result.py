@@ -11,8 +11,10 @@ import numpy as np
 
 from . import _core
 
-CONTROL_NAMES = ("delta_A", "delta_B", "delta_C", "delta_P")
-STATE_NAMES = ("u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "R_N", "R_E", "R_D")
+# The library's names (tss/core/state.hpp), from the compiled module: V_N, V_E, V_D are the
+# inertial (north-east-down) velocity, not body axes.
+CONTROL_NAMES: tuple[str, ...] = _core.CONTROL_NAMES
+STATE_NAMES: tuple[str, ...] = _core.STATE_NAMES
 
 
 class Result:
@@ -101,7 +103,8 @@ class Result:
 
     @cached_property
     def states(self) -> np.ndarray:
-        """rows x 12: u, v, w (m/s), p, q, r (rad/s), phi, theta, psi (rad), R_N, R_E, R_D (m)."""
+        """rows x 12 in the order of STATE_NAMES: V_N, V_E, V_D (inertial north-east-down
+        velocity, m/s), p, q, r (body rates, rad/s), phi, theta, psi (rad), R_N, R_E, R_D (m)."""
         return self._run.states()
 
     @cached_property

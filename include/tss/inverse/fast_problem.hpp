@@ -12,6 +12,7 @@
 #include <array>
 #include <vector>
 
+#include "tss/core/rotation.hpp"
 #include "tss/core/solver_status.hpp"
 #include "tss/inverse/command_spline.hpp"
 #include "tss/inverse/options.hpp"
