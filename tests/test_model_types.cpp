@@ -45,7 +45,9 @@ using Poles = std::vector<Complex>;
 constexpr double kLagS = 0.05;  // the example's actuator time constant
 const double kSpeed60kt = core::knots_to_mps(60.0);
 
-model::LinearAeroModel bo105_60kt() { return model::make_model(test::helicopter("bo105"), kSpeed60kt); }
+model::LinearAeroModel bo105_60kt() {
+  return model::make_model(test::helicopter("bo105"), kSpeed60kt);
+}
 
 const model::helisim::Table& published_table_60kt() {
   for (const auto& t : test::helicopter("bo105").tables)
@@ -140,11 +142,16 @@ struct NonlinearTraits {
     // validation table), at 60 kt.
     using analysis::trim_tolerance_deg;
     auto deg = [](double rad) { return core::rad_to_deg(rad); };
-    EXPECT_NEAR(deg(t.state(core::kTheta)), flight_test_at("Theta", 60.0), trim_tolerance_deg("Theta"));
-    EXPECT_NEAR(deg(t.control(core::kDeltaC)), flight_test_at("theta0", 60.0), trim_tolerance_deg("theta0"));
-    EXPECT_NEAR(deg(t.control(core::kDeltaB)), flight_test_at("theta1s", 60.0), trim_tolerance_deg("theta1s"));
-    EXPECT_NEAR(deg(t.control(core::kDeltaA)), flight_test_at("theta1c", 60.0), trim_tolerance_deg("theta1c"));
-    EXPECT_NEAR(deg(t.control(core::kDeltaP)), flight_test_at("theta0T", 60.0), trim_tolerance_deg("theta0T"));
+    EXPECT_NEAR(deg(t.state(core::kTheta)), flight_test_at("Theta", 60.0),
+                trim_tolerance_deg("Theta"));
+    EXPECT_NEAR(deg(t.control(core::kDeltaC)), flight_test_at("theta0", 60.0),
+                trim_tolerance_deg("theta0"));
+    EXPECT_NEAR(deg(t.control(core::kDeltaB)), flight_test_at("theta1s", 60.0),
+                trim_tolerance_deg("theta1s"));
+    EXPECT_NEAR(deg(t.control(core::kDeltaA)), flight_test_at("theta1c", 60.0),
+                trim_tolerance_deg("theta1c"));
+    EXPECT_NEAR(deg(t.control(core::kDeltaP)), flight_test_at("theta0T", 60.0),
+                trim_tolerance_deg("theta0T"));
     if constexpr (Inflow == model::helisim::InflowKind::kDynamic) {
       // Its inflow at equilibrium is the quasi-static balance: the other type's trim.
       const model::helisim::HelisimModel<model::helisim::InflowKind::kQuasiStatic> quasi_static(
@@ -170,7 +177,8 @@ struct NonlinearTraits {
   static constexpr double kPoleTolerance = 1e-4;
 };
 template <>
-struct ModelTraits<io::NonlinearModel> : NonlinearTraits<model::helisim::InflowKind::kQuasiStatic> {};
+struct ModelTraits<io::NonlinearModel> : NonlinearTraits<model::helisim::InflowKind::kQuasiStatic> {
+};
 template <>
 struct ModelTraits<io::NonlinearDynamicInflowModel>
     : NonlinearTraits<model::helisim::InflowKind::kDynamic> {};
@@ -247,7 +255,8 @@ TYPED_TEST(EveryModel, PolesAreTheTypesIndependentOnes) {
   const auto lin = model::linearize(this->model, t.state, t.control);
   ASSERT_EQ(lin.A.rows(), TypeParam::kStateSize);
   const Poles poles = eigenvalues_of(lin.A);
-  const Poles expected = TestFixture::Traits::expected_poles(this->model, model::rigid_body_part(t));
+  const Poles expected =
+      TestFixture::Traits::expected_poles(this->model, model::rigid_body_part(t));
   if (!expected.empty()) {
     EXPECT_TRUE(same_multiset(poles, expected, TestFixture::Traits::kPoleTolerance))
         << "poles " << text_of(poles) << "\nexpected " << text_of(expected);
@@ -264,7 +273,6 @@ TYPED_TEST(EveryModel, PolesAreTheExponentsOfTheModelsOwnFreeResponse) {
   const auto A = model::linearize(this->model, t.state, t.control).A;
   const auto modes = numerics::eigen_decomposition(A);
   int checked = 0;
-  double worst = 0.0;
   for (int i = 0; i < modes.values.size(); ++i) {
     const Complex s = modes.values(i);
     if (std::abs(s) < 1e-3) continue;  // the neutral modes (heading, positions)
@@ -282,12 +290,10 @@ TYPED_TEST(EveryModel, PolesAreTheExponentsOfTheModelsOwnFreeResponse) {
     const State flown = fly(this->model, start, t.control, duration_s, h);
     const State predicted = epsilon * State((v1 * std::exp(s * duration_s)).real());
     const double error = (flown - reference - predicted).norm() / (epsilon * v1.norm());
-    worst = std::max(worst, error);
     EXPECT_LT(error, 1e-4) << "pole " << s << " after " << duration_s << " s";
     ++checked;
   }
   EXPECT_GE(checked, TypeParam::kStateSize - 4);
-  std::printf("free response: %d modes, worst relative error %.2e\n", checked, worst);
 }
 
 TYPED_TEST(EveryModel, TrimHoldsAndRk4AgreesWithCvode) {

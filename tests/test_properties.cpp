@@ -100,12 +100,14 @@ class Generator {
     if (chance(0.3)) solver.push_back({"solver", "drift_correction", pick({"true", "false"})});
     const bool cvode = chance(0.1) && pick({"rk4", "cvode"}) == std::string("cvode");
     if (cvode || chance(0.05)) solver.push_back({"solver", "integrator", cvode ? "cvode" : "rk4"});
-    if (chance(0.15)) solver.push_back({"solver", "slow_step", pick({"0.125", "0.25", "0.5", "0.3"})});
+    if (chance(0.15))
+      solver.push_back({"solver", "slow_step", pick({"0.125", "0.25", "0.5", "0.3"})});
     if (chance(0.1)) solver.push_back({"solver", "lo_delay", pick({"0.25", "0.5", "0.3", "0"})});
     if (chance(0.1)) solver.push_back({"solver", "jacobian_update", pick({"carried", "fresh"})});
     const std::string saturation =
         chance(0.3) ? pick({"stop", "hold", "hold", "clamp"}) : std::string("stop");
-    if (saturation != "stop" || chance(0.05)) solver.push_back({"solver", "saturation", saturation});
+    if (saturation != "stop" || chance(0.05))
+      solver.push_back({"solver", "saturation", saturation});
     const bool hold = saturation == "hold";
 
     std::vector<Entry> e;
@@ -134,7 +136,8 @@ class Generator {
       e.push_back({"trajectory", "duration", text_of(start + step + uniform(0.0, 2.0))});
     }
     for (const auto& [key, lo, hi] : parameters_of(kind)) {
-      const bool set_above = capped && std::string(key) != "distance" && std::string(key) != "altitude";
+      const bool set_above =
+          capped && std::string(key) != "distance" && std::string(key) != "altitude";
       if (!set_above && chance(0.5)) e.push_back({"trajectory", key, number(lo, hi, long_allowed)});
     }
     if (chance(0.3)) {
@@ -145,7 +148,9 @@ class Generator {
   }
 
  private:
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng_);
+  }
   static std::string text_of(double value) {
     std::ostringstream s;
     s << value;
@@ -240,8 +245,8 @@ Work work_of(const io::Maneuver& m, const inverse::InverseResult& r) {
       m.solver.method == inverse::Method::kLo
           ? std::max(1.0, m.solver.lo_delay_s / m.solver.tss.fast_step_s())
           : 1.0;
-  double rate = m.solver.method == inverse::Method::kTss ? kTssRateCap
-                                                          : kStepRateCap * look_ahead_steps;
+  double rate =
+      m.solver.method == inverse::Method::kTss ? kTssRateCap : kStepRateCap * look_ahead_steps;
   if (m.solver.tss.saturation == inverse::SaturationMode::kHold) rate *= kHoldFactor;
   return {static_cast<double>(r.stats.rhs_total()),
           kSetUpEvaluations + rate * evaluations_per_forward_second * r.end_time_s};
@@ -401,7 +406,7 @@ int case_count() {
 TEST(Properties, EveryGeneratedManeuverGetsAClearAnswer) {
   Generator generate(20261214);
   const int n = case_count();
-  int count[3] = {0, 0, 0};  // rejected, flown ok, flown not ok
+  int count[3] = {0, 0, 0};          // rejected, flown ok, flown not ok
   std::map<std::string, int> flown;  // per class of classes_of
   for (int i = 0; i < n; ++i) {
     const std::vector<Entry> entries = generate.maneuver();

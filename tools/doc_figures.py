@@ -17,7 +17,7 @@ Usage (from anywhere; the commands run from the repository's root, after scripts
                                          except timings (columns whose header names CPU time,
                                          a real-time factor or a CPU ratio; "CPU ... s" in a
                                          line). CI runs it (.ci/run, the docs pass).
-  --file F  only the blocks of F (repeatable).
+  --file F  only the blocks of F (repeatable); --only TEXT  only blocks whose command has TEXT.
 The check sets TSS_FIGURES_QUICK=1, with which the timing tools measure for the shortest time
 (their timings are not compared).
 """
@@ -97,7 +97,7 @@ def compare(block, fresh):
     """Differences between the block as written and the command's output, as messages."""
     problems = []
     if len(block.lines) != len(fresh):
-        return [f"{block.path}:{block.first_line}: `{block.command}` printed {len(fresh)} lines, "
+        return [f"{block.path.relative_to(ROOT)}:{block.first_line}: `{block.command}` printed {len(fresh)} lines, "
                 f"the block has {len(block.lines)} (run tools/doc_figures.py --write)"]
     timing_columns = set()
     for k, (old, new) in enumerate(zip(block.lines, fresh)):
@@ -129,12 +129,13 @@ def main():
     mode.add_argument("--write", action="store_true")
     mode.add_argument("--check", action="store_true")
     parser.add_argument("--file", action="append", help="only this file's blocks")
+    parser.add_argument("--only", help="only the blocks whose command contains this text")
     args = parser.parse_args()
     CHECKING = args.check
     files = [ROOT / f for f in (args.file or FILES)]
     problems, count = [], 0
     for path in files:
-        blocks = blocks_of(path)
+        blocks = [b for b in blocks_of(path) if not args.only or args.only in b.command]
         if args.write:
             text = path.read_text().splitlines()
             for block in reversed(blocks):  # from the end, so earlier line numbers hold

@@ -54,7 +54,8 @@ def pairs(repeat):
     data = json.loads(out.stdout)
     median = {}
     for b in data["benchmarks"]:
-        if b.get("aggregate_name") == "median":
+        # One repetition reports the run itself, more their aggregates.
+        if b.get("aggregate_name", "median") == "median":
             median[b["run_name"]] = (b["cpu_time"], b.get("rhs_evaluations", float("nan")),
                                      b.get("forward_sims", float("nan")))
     shown = REPEAT_SHOWN or repeat
