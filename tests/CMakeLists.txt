@@ -19,7 +19,8 @@ set(TSS_TEST_SOURCES
   test_lo_solver.cpp
   test_cli.cpp
   test_cli_input_errors.cpp
-  test_model_types.cpp
+  test_model_types_linear.cpp
+  test_model_types_nonlinear.cpp
   test_properties.cpp
   test_solve.cpp
   test_helisim_model.cpp

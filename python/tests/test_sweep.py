@@ -49,9 +49,16 @@ def test_rows_are_the_single_solves(threaded):
 
 def test_dask_local_cluster_with_two_processes_gives_the_threads_table(threaded):
     distributed = pytest.importorskip("dask.distributed")
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  dashboard_address=None) as cluster, \
-            distributed.Client(cluster) as client:
+    import dask
+
+    # Dask's own connection timeouts (30 s by default) are clocks too: on a slow or loaded
+    # machine two worker processes importing numpy, pandas and the module can take longer, so
+    # they are set far beyond any machine's start-up; the assertions are about the table only.
+    generous = {"distributed.comm.timeouts.connect": "600s", "distributed.comm.timeouts.tcp": "600s"}
+    with dask.config.set(generous), \
+            distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                     dashboard_address=None) as cluster, \
+            distributed.Client(cluster, timeout="600s") as client:
         on_dask = tss_inverse.sweep(HOP, grid=GRID, client=client, chunk_size=5, progress=False)
         workers = client.run(lambda: __import__("os").getpid())
     assert len(set(workers.values())) == 2

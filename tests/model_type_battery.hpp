@@ -2,7 +2,9 @@
 // common tester): trim, poles, transmission zeros, forward simulation and every inverse method,
 // on the linear-aero Bo-105 (12 states), the nonlinear Bo-105 with quasi-static and with
 // dynamic inflow (12 and 13 states), and the example's linear Bo-105 with first-order
-// actuators (examples/custom_model: 16 states).
+// actuators (examples/custom_model: 16 states). A typed-test pattern, instantiated in
+// test_model_types_linear.cpp and test_model_types_nonlinear.cpp, so that the two halves
+// compile in parallel (one file took 8 minutes under the sanitizers).
 //
 // Every case checks the type against an oracle that does not go through the code under test:
 //  - trim: published data the model does not read (the linear model: the pitch attitude from
@@ -18,9 +20,9 @@
 //  - transmission zeros: the Rosenbrock matrix loses rank at each one (singular values, not
 //    the QZ algorithm that found them), and the lagged model's are its base model's;
 //  - RK4 against CVODE, and the inverse solution replayed through CVODE.
+#pragma once
 #include <gtest/gtest.h>
 
-#include <Eigen/SVD>
 #include <algorithm>
 #include <complex>
 #include <sstream>
@@ -213,9 +215,21 @@ class EveryModel : public ::testing::Test {
   model::TrimRequest level{.speed_mps = kSpeed60kt};
 };
 
-using ModelTypes = ::testing::Types<model::LinearAeroModel, io::NonlinearModel,
-                                    io::NonlinearDynamicInflowModel, LaggedBo105>;
-TYPED_TEST_SUITE(EveryModel, ModelTypes);
+TYPED_TEST_SUITE_P(EveryModel);
+
+// sigma_min / sigma_max of a complex matrix R: the eigenvalues of the real symmetric
+// [[0, M], [M^T, 0]], M = [[Re R, -Im R], [Im R, Re R]], are +-sigma_i of R (each twice), so
+// the compiled eigenvalue solver gives them without squaring the condition number.
+double smallest_over_largest_singular_value(const Eigen::MatrixXcd& R) {
+  const Eigen::Index n = R.rows();
+  Eigen::MatrixXd M(2 * n, 2 * n);
+  M << R.real(), -R.imag(), R.imag(), R.real();
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(4 * n, 4 * n);
+  S.topRightCorner(2 * n, 2 * n) = M;
+  S.bottomLeftCorner(2 * n, 2 * n) = M.transpose();
+  const Eigen::VectorXd sigma = numerics::eigenvalues_of(S).real().cwiseAbs();
+  return sigma.minCoeff() / sigma.maxCoeff();
+}
 
 // Flies the model from x0 for t_s with held controls by RK4 at step h: the oracle's own
 // integrator, not the library's.
@@ -233,9 +247,7 @@ State fly(const Model& m, State x, const core::Control& u, double t_s, double h)
   return x;
 }
 
-}  // namespace
-
-TYPED_TEST(EveryModel, TrimsToThePublishedOrIndependentEquilibrium) {
+TYPED_TEST_P(EveryModel, TrimsToThePublishedOrIndependentEquilibrium) {
   const auto t = model::trim(this->model, this->level);
   ASSERT_EQ(t.status, core::SolverStatus::kConverged) << t.message;
   EXPECT_LT(t.residual_norm, 1e-9);
@@ -249,7 +261,7 @@ TYPED_TEST(EveryModel, TrimsToThePublishedOrIndependentEquilibrium) {
   TestFixture::Traits::expect_published_trim(this->model, model::rigid_body_part(t));
 }
 
-TYPED_TEST(EveryModel, PolesAreTheTypesIndependentOnes) {
+TYPED_TEST_P(EveryModel, PolesAreTheTypesIndependentOnes) {
   const auto t = model::trim(this->model, this->level);
   ASSERT_EQ(t.status, core::SolverStatus::kConverged);
   const auto lin = model::linearize(this->model, t.state, t.control);
@@ -263,7 +275,7 @@ TYPED_TEST(EveryModel, PolesAreTheTypesIndependentOnes) {
   }
 }
 
-TYPED_TEST(EveryModel, PolesAreTheExponentsOfTheModelsOwnFreeResponse) {
+TYPED_TEST_P(EveryModel, PolesAreTheExponentsOfTheModelsOwnFreeResponse) {
   // Started from the trim along a mode's eigenvector v, the model itself (flown here by a
   // small-step RK4) moves as Re(v exp(s t)) to first order. A wrong pole or a linearisation
   // that is not the model's would not follow.
@@ -296,7 +308,7 @@ TYPED_TEST(EveryModel, PolesAreTheExponentsOfTheModelsOwnFreeResponse) {
   EXPECT_GE(checked, TypeParam::kStateSize - 4);
 }
 
-TYPED_TEST(EveryModel, TrimHoldsAndRk4AgreesWithCvode) {
+TYPED_TEST_P(EveryModel, TrimHoldsAndRk4AgreesWithCvode) {
   const auto t = model::trim(this->model, this->level);
   const double T = 10.0;
   const auto held = sim::simulate(this->model, t.state, sim::ConstantControl{t.control}, 0.0, T);
@@ -325,7 +337,7 @@ TYPED_TEST(EveryModel, TrimHoldsAndRk4AgreesWithCvode) {
   EXPECT_GT(std::abs(a.state.back()(core::kRD) - t.state(core::kRD)), 0.1);
 }
 
-TYPED_TEST(EveryModel, EveryMethodFliesTheHurdleHopAndItsReplayThroughCvodeAgrees) {
+TYPED_TEST_P(EveryModel, EveryMethodFliesTheHurdleHopAndItsReplayThroughCvodeAgrees) {
   const auto hop = trajectory::make_trajectory(trajectory::HurdleHop{});
   const inverse::Constraint beta0{core::ExtraCondition::kSideslip, 0.0};
   struct Case {
@@ -373,7 +385,7 @@ TYPED_TEST(EveryModel, EveryMethodFliesTheHurdleHopAndItsReplayThroughCvodeAgree
   }
 }
 
-TYPED_TEST(EveryModel, TransmissionZerosMakeTheRosenbrockMatrixLoseRank) {
+TYPED_TEST_P(EveryModel, TransmissionZerosMakeTheRosenbrockMatrixLoseRank) {
   // At a transmission zero z, [A - zI, B; C, 0] is singular: its smallest singular value is
   // rounding-level against its largest, while a point beside it is not.
   auto rank_gap = [](const analysis::TrimAnalysis& a, Complex z) {
@@ -382,9 +394,7 @@ TYPED_TEST(EveryModel, TransmissionZerosMakeTheRosenbrockMatrixLoseRank) {
     R.topLeftCorner(n, n) = a.A.cast<Complex>() - z * Eigen::MatrixXcd::Identity(n, n);
     R.topRightCorner(n, 4) = a.B.cast<Complex>();
     R.bottomLeftCorner(4, n) = a.C.cast<Complex>();
-    const Eigen::JacobiSVD<Eigen::MatrixXcd> svd(R);
-    const auto& sigma = svd.singularValues();
-    return sigma(sigma.size() - 1) / sigma(0);
+    return smallest_over_largest_singular_value(R);
   };
   for (auto extra : {core::ExtraCondition::kSideslip, core::ExtraCondition::kHeading}) {
     const auto a = analysis::analyze_trim(this->model, this->level, extra);
@@ -402,16 +412,11 @@ TYPED_TEST(EveryModel, TransmissionZerosMakeTheRosenbrockMatrixLoseRank) {
   }
 }
 
-TEST(LaggedModel, TransmissionZerosAreTheBaseModelsZeros) {
-  // A first-order actuator in front of every control adds poles and no zeros.
-  const LaggedBo105 lagged = ModelTraits<LaggedBo105>::make();
-  const model::TrimRequest level{.speed_mps = kSpeed60kt};
-  for (auto extra : {core::ExtraCondition::kSideslip, core::ExtraCondition::kHeading}) {
-    const auto a = analysis::analyze_trim(lagged, level, extra);
-    const auto b = analysis::analyze_trim(lagged.aerodynamics(), level, extra);
-    Poles za, zb;
-    for (const auto& z : a.zeros) za.push_back(z.value);
-    for (const auto& z : b.zeros) zb.push_back(z.value);
-    EXPECT_TRUE(same_multiset(za, zb, 1e-4)) << text_of(za) << "\nbase " << text_of(zb);
-  }
-}
+REGISTER_TYPED_TEST_SUITE_P(EveryModel, TrimsToThePublishedOrIndependentEquilibrium,
+                            PolesAreTheTypesIndependentOnes,
+                            PolesAreTheExponentsOfTheModelsOwnFreeResponse,
+                            TrimHoldsAndRk4AgreesWithCvode,
+                            EveryMethodFliesTheHurdleHopAndItsReplayThroughCvodeAgrees,
+                            TransmissionZerosMakeTheRosenbrockMatrixLoseRank);
+
+}  // namespace
