@@ -18,15 +18,25 @@ option(TSS_BUILD_APPS "Build the tss_inverse command" ON)
 option(TSS_BUILD_FUZZERS "Build the libFuzzer harnesses (clang only; see fuzz/)" OFF)
 option(TSS_BUILD_PYTHON "Build the Python package's module (needs Python with nanobind)" OFF)
 
+# Each shipped model is a folder: include/tss/models/NAME (the model and its compiled.hpp),
+# src/models/NAME (its explicit instantiations, into tss_inverse::models) and its I/O plug-in
+# (include/tss/io/models/NAME.hpp, src/io/models/NAME.cpp, registered in model_registry.hpp).
+# The folders are globbed so that a new model needs no edit here.
+file(GLOB TSS_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/models/*/*.cpp)
+file(GLOB TSS_MODEL_PLUGIN_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/models/*.cpp)
+
 # Reading maneuver and model files (also compiled on its own by the fuzz harness).
 set(TSS_INPUT_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/input_error.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/model_file.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/helisim_file.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/any_model.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/model_registry.cpp
+  ${TSS_MODEL_PLUGIN_SOURCES}
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/flight_test_file.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/builtin_models.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/maneuver_file.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/solver_section.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/yaml_overrides.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/text_file.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/trajectory_table.cpp
@@ -52,16 +62,13 @@ endif()
 include(cmake/Dependencies.cmake)
 
 # tss_inverse::core: the header-only numerical core (any model) and its compiled parts: the
-# NLopt and CVODE glue and the solvers instantiated for the shipped linear-aero model.
-# Eigen is its only public dependency; NLopt and SUNDIALS stay private.
+# NLopt and CVODE glue. It names no model. Eigen is its only public dependency; NLopt and
+# SUNDIALS stay private.
 add_library(tss_inverse_core
   src/numerics/slsqp.cpp
   src/numerics/box_least_squares.cpp
   src/numerics/eigenvalues.cpp
   src/analysis/transmission_zeros.cpp
-  src/inverse/instantiations.cpp
-  src/inverse/instantiations_helisim.cpp
-  src/inverse/instantiations_helisim_dynamic.cpp
   src/sim/cvode_integrator.cpp)
 add_library(tss_inverse::core ALIAS tss_inverse_core)
 target_include_directories(tss_inverse_core PUBLIC
@@ -73,21 +80,31 @@ target_link_libraries(tss_inverse_core
 tss_set_warnings(tss_inverse_core)
 set_target_properties(tss_inverse_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME core)
 
+# tss_inverse::models: the shipped models with their solvers and analysis compiled once
+# (extern templates in include/tss/models/*/compiled.hpp).
+add_library(tss_inverse_models ${TSS_MODEL_SOURCES})
+add_library(tss_inverse::models ALIAS tss_inverse_models)
+target_link_libraries(tss_inverse_models PUBLIC tss_inverse_core)
+tss_set_warnings(tss_inverse_models)
+set_target_properties(tss_inverse_models PROPERTIES POSITION_INDEPENDENT_CODE ON
+                      EXPORT_NAME models)
+
 # tss_inverse::io: maneuver and model files, expressions, tables, CSV and JSON output.
-add_library(tss_inverse_io ${TSS_INPUT_SOURCES} src/io/run_output.cpp)
+add_library(tss_inverse_io ${TSS_INPUT_SOURCES} src/io/run_output.cpp src/io/solve_maneuver.cpp
+  src/io/trim_report.cpp)
 add_library(tss_inverse::io ALIAS tss_inverse_io)
 target_link_libraries(tss_inverse_io
-  PUBLIC tss_inverse_core
+  PUBLIC tss_inverse_models
   PRIVATE yaml-cpp muparser::muparser nlohmann_json::nlohmann_json)
 target_compile_definitions(tss_inverse_io PRIVATE
   TSS_INSTALLED_DATA_DIR="${TSS_INSTALLED_DATA_DIR}")
 tss_set_warnings(tss_inverse_io)
 set_target_properties(tss_inverse_io PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME io)
 
-# tss_inverse::tss_inverse: both.
+# tss_inverse::tss_inverse: all three.
 add_library(tss_inverse INTERFACE)
 add_library(tss_inverse::tss_inverse ALIAS tss_inverse)
-target_link_libraries(tss_inverse INTERFACE tss_inverse_core tss_inverse_io)
+target_link_libraries(tss_inverse INTERFACE tss_inverse_core tss_inverse_models tss_inverse_io)
 set_target_properties(tss_inverse PROPERTIES EXPORT_NAME tss_inverse)
 
 # The build tree mirrors an installed one for its executables (apps/X/exe, bench/exe): the

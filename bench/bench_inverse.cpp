@@ -4,8 +4,8 @@
 
 #include <map>
 
-#include "tss/inverse/compiled_models.hpp"
 #include "tss/io/model_file.hpp"
+#include "tss/models/compiled_models.hpp"
 #include "tss/trajectory/maneuvers.hpp"
 
 using namespace tss;
@@ -114,7 +114,8 @@ inverse::SolveOptions paper_lo() {
 // The hurdle-hop on the nonlinear Bo-105, through the entry point from its trim (issue 13's
 // target: at most 6 forward-simulation equivalents of derivative evaluations).
 struct NonlinearCase {
-  inverse::QuasiStaticHelisim model{io::load_builtin_helisim("bo105_nonlinear").configuration};
+  model::helisim::QuasiStaticHelisim model{
+      io::load_builtin_helisim("bo105_nonlinear").configuration};
   trajectory::DesiredTrajectoryPtr desired = trajectory::make_trajectory(trajectory::HurdleHop{});
   inverse::Constraint constraint{inverse::ExtraCondition::kSideslip, 0.0};
   model::TrimResult trim = inverse::initial_trim(model, *desired);

@@ -7,8 +7,8 @@
 
 #include "tss/inverse/verification.hpp"
 #include "tss/io/model_file.hpp"
-#include "tss/model/helisim/helisim_model.hpp"
 #include "tss/model/trim.hpp"
+#include "tss/models/helisim/helisim_model.hpp"
 #include "tss/sim/forward_simulation.hpp"
 
 using namespace tss;

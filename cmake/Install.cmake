@@ -5,12 +5,15 @@ include(CMakePackageConfigHelpers)
 install(TARGETS tss_inverse_core EXPORT tss_inverse_coreTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS tss_inverse_models EXPORT tss_inverse_modelsTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS tss_inverse_io tss_inverse EXPORT tss_inverse_ioTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/tss DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY data/ DESTINATION ${TSS_DATA_INSTALL_DIR})
-foreach(component core io)
+foreach(component core models io)
   install(EXPORT tss_inverse_${component}Targets NAMESPACE tss_inverse::
           DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tss_inverse)
 endforeach()

@@ -15,6 +15,7 @@ set(TSS_TEST_SOURCES
   test_tss_solver.cpp
   test_maneuver_file.cpp
   test_maneuver_overrides.cpp
+  test_options_checked_once.cpp
   test_analysis.cpp
   test_lo_solver.cpp
   test_cli.cpp
@@ -42,10 +43,10 @@ target_precompile_headers(tss_tests PRIVATE <gtest/gtest.h> <Eigen/Dense> <nlohm
 # With the precompiled header GCC 12 reports false -Warray-bounds positives in test_cli's
 # std::string concatenations; it is cheap to compile on its own.
 set_source_files_properties(test_cli.cpp test_cli_input_errors.cpp test_properties.cpp
-  test_cli_nonlinear.cpp test_cli_saturation.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  test_cli_nonlinear.cpp test_cli_saturation.cpp test_options_checked_once.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 # End-to-end tests run the command itself.
 set_source_files_properties(test_cli.cpp test_cli_input_errors.cpp test_properties.cpp
-  test_cli_nonlinear.cpp test_cli_saturation.cpp PROPERTIES COMPILE_DEFINITIONS
+  test_cli_nonlinear.cpp test_cli_saturation.cpp test_options_checked_once.cpp PROPERTIES COMPILE_DEFINITIONS
   "TSS_INVERSE_EXE=\"$<TARGET_FILE:tss_inverse_app>\";TSS_DATA=\"${PROJECT_SOURCE_DIR}/data\"")
 add_dependencies(tss_tests tss_inverse_app)
 gtest_discover_tests(tss_tests DISCOVERY_TIMEOUT 60

@@ -3,9 +3,9 @@
 #include <map>
 #include <string>
 
-#include "tss/analysis/compiled_models.hpp"  // trim and analysis compiled once
 #include "tss/core/units.hpp"
 #include "tss/io/model_file.hpp"
+#include "tss/models/compiled_models.hpp"  // trim and analysis compiled once
 
 namespace tss::test {
 
@@ -20,7 +20,7 @@ inline const char* const kHelicopters[] = {"bo105", "lynx", "puma"};
 
 }  // namespace tss::test
 
-#include "tss/io/any_model.hpp"
+#include "tss/io/model_registry.hpp"
 
 namespace tss::test {
 

@@ -31,9 +31,9 @@
 #include "model_fixtures.hpp"
 #include "tss/analysis/linear_analysis.hpp"
 #include "tss/core/units.hpp"
-#include "tss/inverse/compiled_models.hpp"
 #include "tss/io/flight_test_file.hpp"
 #include "tss/model/body_axis_linearization.hpp"
+#include "tss/models/compiled_models.hpp"
 #include "tss/numerics/eigenvalues.hpp"
 #include "tss/trajectory/maneuvers.hpp"
 
@@ -51,7 +51,7 @@ model::LinearAeroModel bo105_60kt() {
   return model::make_model(test::helicopter("bo105"), kSpeed60kt);
 }
 
-const model::helisim::Table& published_table_60kt() {
+const model::padfield::Table& published_table_60kt() {
   for (const auto& t : test::helicopter("bo105").tables)
     if (std::abs(t.speed_mps - kSpeed60kt) < 0.01) return t;
   throw std::runtime_error("no 60 kt table");
@@ -115,7 +115,7 @@ struct ModelTraits<model::LinearAeroModel> {
     // Pitch from the published gravity terms (X_theta = -g cos Theta, Z_theta = -g sin Theta
     // in level flight), controls from the flight-test curves; the model reads neither.
     const auto& A = published_table_60kt().A;
-    using namespace model::helisim;
+    using namespace model::padfield;
     const double theta = std::atan(A(kTw, kTtheta) / A(kTu, kTtheta));
     EXPECT_NEAR(t.state(core::kTheta), theta, 1e-3);
     EXPECT_NEAR(core::rad_to_deg(t.control(core::kDeltaC)), flight_test_at("theta0", 60.0), 0.01);
@@ -343,7 +343,7 @@ TYPED_TEST_P(EveryModel, EveryMethodFliesTheHurdleHopAndItsReplayThroughCvodeAgr
   struct Case {
     inverse::Method method;
     bool drift;
-    double max_error_m;  // the bound each method meets on the shipped Bo-105s (README)
+    double max_error_m;  // the bound each method meets on the shipped Bo-105s (docs)
   };
   // Integration method: exact at every step's end, so its error is the replay's alone.
   for (const Case c :
@@ -355,7 +355,7 @@ TYPED_TEST_P(EveryModel, EveryMethodFliesTheHurdleHopAndItsReplayThroughCvodeAgr
     const auto r = inverse::solve(this->model, *hop, beta0, o);
     const std::string label = std::string(inverse::to_string(c.method)) + (c.drift ? "" : " paper");
     if (c.method == inverse::Method::kIntegration) {
-      // It diverges on this hop after the maneuver (README, baselines); what is asserted is a
+      // It diverges on this hop after the maneuver (docs, baselines); what is asserted is a
       // clean failure or success, never a crash.
       EXPECT_TRUE(r.ok() || r.status == core::SolverStatus::kMaxIterations ||
                   r.status == core::SolverStatus::kNonFinite ||

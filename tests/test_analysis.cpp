@@ -90,7 +90,7 @@ TEST(LinearAnalysis, Bo105At60ktHasFiniteConjugateZerosAndThePolesOfTheLinearisa
   }
 }
 
-// The README's table of transmission zeros (Baselines and transmission zeros), to the digits
+// The docs' table of transmission zeros (Baselines and transmission zeros), to the digits
 // it shows: 60 kt with the sideslip output for the three helicopters, and hover with the
 // heading output for the Bo-105. A change of the model, the trim or the zero rule shows here.
 TEST(LinearAnalysis, TransmissionZerosAreTheReadmeTable) {

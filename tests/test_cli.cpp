@@ -101,7 +101,7 @@ TEST_P(PaperManeuver, PaperSchemeRunsToCompletion) {
 
 // The baselines on every shipped maneuver: LO converges on all of them, and so does the
 // integration method except on the hurdle-hop, where it diverges until delta_A needs more
-// than its rate limit at 14.44 s (README, baselines: the inverse of its marginally unstable
+// than its rate limit at 14.44 s (docs, baselines: the inverse of its marginally unstable
 // transmission zeros; without rate limits its position limit stops it at 14.56 s).
 TEST_P(PaperManeuver, BaselinesConvergeExceptTheIntegrationMethodOnTheHurdleHop) {
   const std::string name = GetParam();
@@ -116,6 +116,7 @@ TEST_P(PaperManeuver, BaselinesConvergeExceptTheIntegrationMethodOnTheHurdleHop)
       ASSERT_EQ(r.exit_code, 3) << r.output;
       EXPECT_EQ(report["status"], "saturated");
       EXPECT_EQ(report["saturated_control"], "delta_A");
+      EXPECT_EQ(report["saturated_limit"], "rate");
       EXPECT_NEAR(report["failure_time_s"].get<double>(), 14.4375, 1e-9);
       EXPECT_NE(report["message"].get<std::string>().find("delta_A rate-saturates"),
                 std::string::npos);
@@ -128,7 +129,7 @@ TEST_P(PaperManeuver, BaselinesConvergeExceptTheIntegrationMethodOnTheHurdleHop)
 }
 
 // The 20 s turns set solver.attitude_filter_frequency: 30 (their files say why): with the
-// default 20 rad/s the filter's 0.1 s lag leaves them just over 1 m (README, filter study).
+// default 20 rad/s the filter's 0.1 s lag leaves them just over 1 m (docs, filter study).
 TEST(Cli, TwentySecondTurnsNeedTheirFasterFilter) {
   for (const std::string name : {"turn_left_20s", "turn_right_20s"}) {
     std::ifstream in(maneuver(name));
@@ -153,7 +154,7 @@ TEST(Cli, TwentySecondTurnsNeedTheirFasterFilter) {
 
 // solver.attitude_filter_lead feeds the filter its lag ahead: on the Bo-105 side-step it cuts
 // the drift-corrected error about fourfold (0.16 -> 0.04 m), on the Puma it makes the slow loop
-// ring until a control saturates, which is why it is off by default (README, filter study).
+// ring until a control saturates, which is why it is off by default (docs, filter study).
 TEST(Cli, AttitudeFilterLeadIsWiredHelpsTheBo105AndUpsetsThePuma) {
   const fs::path file = fs::temp_directory_path() / "tss_cli_lead.yaml";
   auto fly = [&](const char* heli, const char* lead, const std::string& tag) {

@@ -20,7 +20,7 @@ TEST(CliNonlinear, TrimConvergesAndPrintsTheRotor) {
   EXPECT_LT(j["residual"].get<double>(), 1e-9);
   const auto& theta0 = j["controls"]["delta_C"];
   EXPECT_NEAR(theta0["deg"].get<double>(), theta0["rad"].get<double>() * 180.0 / M_PI, 1e-9);
-  // 60 kt: between the flight test's 12.1 deg and the model's own validation (README).
+  // 60 kt: between the flight test's 12.1 deg and the model's own validation (docs).
   EXPECT_NEAR(theta0["deg"].get<double>(), 12.1, 1.5);
   EXPECT_GT(j["rotor"]["total_power_kW"].get<double>(), 100.0);
   EXPECT_GT(j["rotor"]["inflow_lambda_i0"].get<double>(), 0.0);

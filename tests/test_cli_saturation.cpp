@@ -11,8 +11,8 @@
 
 #include "cli_fixtures.hpp"
 #include "tss/core/units.hpp"
-#include "tss/io/any_model.hpp"
 #include "tss/io/maneuver_file.hpp"
+#include "tss/io/model_registry.hpp"
 
 using namespace tss_test;
 

@@ -4,8 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "model_fixtures.hpp"
-#include "tss/inverse/compiled_models.hpp"
 #include "tss/io/maneuver_file.hpp"
+#include "tss/io/solve_maneuver.hpp"
+#include "tss/models/compiled_models.hpp"
 
 using namespace tss;
 
@@ -17,18 +18,11 @@ const char* const kPaperManeuvers[] = {"hurdle_hop",    "slalom_sideslip", "slal
 
 io::Maneuver on_nonlinear_bo105(const std::string& name) {
   io::Maneuver m = io::load_maneuver_file(io::data_directory() + "/maneuvers/" + name + ".yaml");
-  m.nonlinear = io::load_builtin_helisim("bo105_nonlinear");
+  m.model = io::load_builtin_source("bo105_nonlinear");
   return m;
 }
 
-inverse::InverseResult fly(const io::Maneuver& m) {
-  const io::AnyModel model = io::make_any_model(m);
-  return std::visit(
-      [&](const auto& flown) {
-        return inverse::solve(flown, *m.trajectory, m.constraint, m.solver);
-      },
-      model);
-}
+inverse::InverseResult fly(const io::Maneuver& m) { return io::solve_maneuver(m).result; }
 
 }  // namespace
 
@@ -59,7 +53,7 @@ INSTANTIATE_TEST_SUITE_P(Shipped, NonlinearManeuver, ::testing::ValuesIn(kPaperM
 
 TEST(NonlinearManeuver, DynamicInflowFliesTheHurdleHop) {
   io::Maneuver m = on_nonlinear_bo105("hurdle_hop");
-  m.nonlinear->inflow = model::helisim::InflowKind::kDynamic;
+  std::get<io::HelisimFile>(m.model.description).inflow = model::helisim::InflowKind::kDynamic;
   ASSERT_TRUE(std::holds_alternative<io::NonlinearDynamicInflowModel>(io::make_any_model(m)));
   const auto r = fly(m);
   ASSERT_TRUE(r.ok()) << r.message;

@@ -12,9 +12,9 @@
 #include "tss/io/input_error.hpp"
 #include "tss/io/maneuver_file.hpp"
 #include "tss/io/model_file.hpp"
-#include "tss/model/helisim/helisim_model.hpp"
 #include "tss/model/linearize.hpp"
 #include "tss/model/trim.hpp"
+#include "tss/models/helisim/helisim_model.hpp"
 #include "tss/numerics/rk4.hpp"
 
 using namespace tss;

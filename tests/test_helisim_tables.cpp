@@ -20,12 +20,12 @@ bool within_table_precision(double published, double ours) {
   return std::abs(published - ours) <= std::max(2e-3, 1e-3 * std::abs(published));
 }
 
-// The one known misprint (see data/models/bo105.yaml and data/sources/helisim-linear-models.yaml): Bo-105 at
-// 40 kt, row theta_dot, column r is printed -0.0291; the trim roll implied by the gravity
+// The one known misprint (see data/models/bo105.yaml and data/sources/helisim-linear-models.yaml):
+// Bo-105 at 40 kt, row theta_dot, column r is printed -0.0291; the trim roll implied by the gravity
 // terms and the phi_dot row gives +0.0291.
 bool is_known_misprint(const std::string& heli, double speed_kt, int row, int col) {
-  return heli == "bo105" && std::abs(speed_kt - 40.0) < 1e-9 && row == helisim::kTtheta &&
-         col == helisim::kTr;
+  return heli == "bo105" && std::abs(speed_kt - 40.0) < 1e-9 && row == padfield::kTtheta &&
+         col == padfield::kTr;
 }
 
 BodyAxisLinearization relinearize(const Helicopter& heli, std::size_t i) {
@@ -46,8 +46,8 @@ TEST_P(HelisimTables, RelinearisationRecoversPublishedAandB) {
     const auto& table = heli.tables[i];
     const double kt = core::mps_to_knots(table.speed_mps);
     const BodyAxisLinearization lin = relinearize(heli, i);
-    for (int r = 0; r < helisim::kTableSize; ++r) {
-      for (int c = 0; c < helisim::kTableSize; ++c) {
+    for (int r = 0; r < padfield::kTableSize; ++r) {
+      for (int c = 0; c < padfield::kTableSize; ++c) {
         if (is_known_misprint(name, kt, r, c)) {
           // Our value has the opposite sign of the printed one.
           EXPECT_NEAR(lin.A(r, c), -table.A(r, c), 2e-3);
@@ -58,7 +58,7 @@ TEST_P(HelisimTables, RelinearisationRecoversPublishedAandB) {
             << name << " " << kt << " kt A(" << r << "," << c << "): published " << table.A(r, c)
             << ", re-linearised " << lin.A(r, c);
       }
-      for (int c = 0; c < helisim::kTableControls; ++c) {
+      for (int c = 0; c < padfield::kTableControls; ++c) {
         EXPECT_TRUE(within_table_precision(table.B(r, c), lin.B(r, c)))
             << name << " " << kt << " kt B(" << r << "," << c << "): published " << table.B(r, c)
             << ", re-linearised " << lin.B(r, c);
@@ -72,10 +72,10 @@ TEST_P(HelisimTables, EigenvaluesMatchThePublishedA) {
   const std::string name = GetParam();
   const Helicopter& heli = test::helicopter(name);
   for (std::size_t i = 0; i < heli.tables.size(); ++i) {
-    helisim::TableA published = heli.tables[i].A;
+    padfield::TableA published = heli.tables[i].A;
     const double kt = core::mps_to_knots(heli.tables[i].speed_mps);
-    if (is_known_misprint(name, kt, helisim::kTtheta, helisim::kTr)) {
-      published(helisim::kTtheta, helisim::kTr) *= -1.0;
+    if (is_known_misprint(name, kt, padfield::kTtheta, padfield::kTr)) {
+      published(padfield::kTtheta, padfield::kTr) *= -1.0;
     }
     const auto ours = eigenvalues(relinearize(heli, i).A);
     const auto theirs = eigenvalues(published);

@@ -1,7 +1,7 @@
 // The nonlinear Bo-105 against published data (issue 13's validation): level-flight trim
 // against the flight test, linearisation against Padfield's Helisim tables at every
 // tabulated speed, and the modes. Where a target is missed the measured gap is asserted
-// with a margin (README "Nonlinear Bo-105: validation" gives the reasons), so both a
+// with a margin (docs "Nonlinear Bo-105: validation" gives the reasons), so both a
 // regression and an improvement show up.
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include "tss/analysis/table_comparison.hpp"
 #include "tss/analysis/trim_comparison.hpp"
 #include "tss/io/flight_test_file.hpp"
-#include "tss/model/helisim/helisim_model.hpp"
+#include "tss/models/helisim/helisim_model.hpp"
 
 using namespace tss;
 
@@ -23,7 +23,7 @@ const io::NonlinearModel& bo105_nonlinear() {
 }
 
 struct Linearized {
-  model::helisim::Table table;
+  model::padfield::Table table;
   model::BodyAxisLinearization lin;
 };
 
@@ -81,7 +81,7 @@ TEST(HelisimValidation, PowerIsUnderPredictedAsIdealMomentumTheoryMust) {
 }
 
 TEST(HelisimValidation, PrimaryDerivativesWithinTwentyPercentOrTheirMeasuredGap) {
-  // The misses, with the measured gap (README): yaw damping at low speed (no tail-rotor
+  // The misses, with the measured gap (docs): yaw damping at low speed (no tail-rotor
   // interference or blockage in the model), M_w and M_u past 100 kt (fuselage polynomials
   // beyond their data, no rotor-wake on the tailplane).
   const std::map<std::pair<int, std::string>, double> measured_gap = {{{0, "N_r"}, 0.40},
@@ -137,7 +137,7 @@ TEST(HelisimValidation, RotationSenseMatchesThePublishedSignPattern) {
   // Anticlockwise rotor seen from above: more collective yaws the nose right (torque
   // reaction), tail-rotor thrust to the right; the published hover table has both.
   const auto& hover = linearizations().front();
-  using namespace model::helisim;
+  using namespace model::padfield;
   EXPECT_GT(hover.lin.B(kTr, kTtheta0), 0.0);
   EXPECT_GT(hover.table.B(kTr, kTtheta0), 0.0);
   EXPECT_NEAR(hover.lin.B(kTr, kTtheta0) / hover.table.B(kTr, kTtheta0), 1.0, 0.05);
@@ -157,7 +157,7 @@ TEST(HelisimValidation, MomentScaleChoiceIsWhatBringsMwToTheTables) {
     if (kt < 40 || kt > 100) continue;
     const auto t = model::trim(unscaled, model::TrimRequest{.speed_mps = table.speed_mps});
     const auto lin = model::linearize_body_axes(unscaled, t.state, t.control);
-    using namespace model::helisim;
+    using namespace model::padfield;
     const double Mw_ratio = lin.A(kTq, kTw) / table.A(kTq, kTw);
     const double Nv_ratio = lin.A(kTr, kTv) / table.A(kTr, kTv);
     EXPECT_GT(Mw_ratio, 3.5) << kt;

@@ -6,8 +6,8 @@
 
 #include "model_fixtures.hpp"
 #include "tss/model/body_axis_linearization.hpp"
-#include "tss/model/helicopter.hpp"
 #include "tss/model/linearize.hpp"
+#include "tss/models/linear_aero/helicopter.hpp"
 
 using namespace tss;
 

@@ -2,7 +2,7 @@
 // diverges on the hurdle-hop, and what happens after the maneuver, measured.
 #include <gtest/gtest.h>
 
-#include "tss/inverse/compiled_models.hpp"
+#include "tss/models/compiled_models.hpp"
 #include "tss_fixtures.hpp"
 
 using namespace tss;
@@ -83,7 +83,7 @@ TEST(LoSolver, IntegrationMethodDivergesOnTheHurdleHopAndSaysWhere) {
 }
 
 // The paper (AH-1G) sees LO leave a 1.4 s roll/yaw oscillation after the hurdle-hop. On the
-// Bo-105 neither LO nor TSS oscillates after t = 21 s (README, methods study): assert that.
+// Bo-105 neither LO nor TSS oscillates after t = 21 s (docs, methods study): assert that.
 TEST(LoSolver, NoPostManeuverOscillationOnTheBo105HurdleHop) {
   const auto hop = trajectory::make_trajectory(trajectory::HurdleHop{});
   const auto lo = fly_lo("bo105", *hop, test::sideslip(), 0.5);

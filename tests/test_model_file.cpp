@@ -6,6 +6,7 @@
 
 #include "tss/io/input_error.hpp"
 #include "tss/io/model_file.hpp"
+#include "tss/io/model_registry.hpp"
 
 using namespace tss;
 
@@ -49,7 +50,8 @@ int line_of(const std::string& message) {
 
 TEST(ModelFile, ShippedModelsLoad) {
   for (const auto& name : io::builtin_model_names()) {
-    if (io::is_nonlinear_builtin(name)) {  // configurations: tests/test_helisim_model.cpp
+    if (!io::load_builtin_source(name)
+             .as<model::Helicopter>()) {  // configurations: tests/test_helisim_model.cpp
       EXPECT_THROW(io::load_builtin_model(name), io::InputError) << name;
       continue;
     }

@@ -35,9 +35,11 @@
 #include <vector>
 
 #include "cli_fixtures.hpp"
-#include "tss/inverse/compiled_models.hpp"
 #include "tss/io/input_error.hpp"
 #include "tss/io/maneuver_file.hpp"
+#include "tss/io/solve_maneuver.hpp"
+#include "tss/models/compiled_models.hpp"
+#include "tss/trajectory/builtin_kinds.hpp"
 
 namespace {
 
@@ -62,29 +64,6 @@ std::string text_of(const std::vector<Entry>& entries) {
     }
   }
   return out.str();
-}
-
-// Each built-in kind's parameters with the range their values are mostly drawn from.
-struct Parameter {
-  const char* key;
-  double lo, hi;
-};
-std::vector<Parameter> parameters_of(const std::string& kind) {
-  if (kind == "hurdle_hop")
-    return {{"speed", 5, 60},        {"height", -20, 60},  {"start", 0, 5},
-            {"hop_duration", 2, 30}, {"altitude", 0, 500}, {"duration", 5, 40}};
-  if (kind == "slalom")
-    return {{"speed", 5, 60},           {"lateral_scale", -2, 2}, {"start", 0, 5},
-            {"slalom_duration", 5, 40}, {"altitude", 0, 500},     {"duration", 5, 50}};
-  if (kind == "side_step")
-    return {{"distance", -30, 30},
-            {"start", 0, 5},
-            {"step_duration", 2, 20},
-            {"altitude", 0, 500},
-            {"duration", 5, 30}};
-  return {{"initial_speed", 5, 50}, {"final_speed", 5, 50},   {"turn_angle_deg", -360, 360},
-          {"start", 0, 5},          {"turn_duration", 5, 40}, {"settle", 0, 10},
-          {"altitude", 0, 500}};
 }
 
 class Generator {
@@ -124,21 +103,29 @@ class Generator {
     // of CPU per simulated second (measured: 40 times the rest): their maneuvers always state
     // a short duration, so that kinds with a `duration` key are drawn.
     const bool capped = nonlinear && hold && method != "tss";
-    const std::string kind =
-        capped ? "side_step" : pick({"hurdle_hop", "slalom", "side_step", "turn"});
-    e.push_back({"trajectory", "kind", kind});
-    if (kind == "turn" && chance(0.5))
-      e.push_back({"trajectory", "direction", pick({"left", "right", "up"})});
+    const auto& kinds = trajectory::builtin_kinds();
+    const trajectory::TrajectoryKind& kind =
+        capped ? *trajectory::find_builtin_kind("side_step")
+               : kinds[std::uniform_int_distribution<std::size_t>(0, kinds.size() - 1)(rng_)];
+    e.push_back({"trajectory", "kind", kind.name});
+    for (const auto& p : kind.parameters) {  // words: a valid one, or one that is not
+      if (p.choices.empty() || !chance(0.5)) continue;
+      std::vector<std::string> words = p.choices;
+      words.push_back("up");
+      e.push_back({"trajectory", p.key,
+                   words[std::uniform_int_distribution<std::size_t>(0, words.size() - 1)(rng_)]});
+    }
     if (capped) {  // a side-step of at most 7 s whose parts fit (so that it is flown)
       const double start = uniform(0.0, 1.0), step = uniform(2.0, 4.0);
       e.push_back({"trajectory", "start", text_of(start)});
       e.push_back({"trajectory", "step_duration", text_of(step)});
       e.push_back({"trajectory", "duration", text_of(start + step + uniform(0.0, 2.0))});
     }
-    for (const auto& [key, lo, hi] : parameters_of(kind)) {
-      const bool set_above =
-          capped && std::string(key) != "distance" && std::string(key) != "altitude";
-      if (!set_above && chance(0.5)) e.push_back({"trajectory", key, number(lo, hi, long_allowed)});
+    for (const auto& p : kind.parameters) {  // numbers, mostly from each one's typical span
+      if (!p.choices.empty()) continue;
+      const bool set_above = capped && p.key != "distance" && p.key != "altitude";
+      if (!set_above && chance(0.5))
+        e.push_back({"trajectory", p.key, number(p.typical_min, p.typical_max, long_allowed)});
     }
     if (chance(0.3)) {
       e.push_back({"constraint", chance(0.5) ? "sideslip_deg" : "heading_deg", number(-10, 10)});
@@ -188,7 +175,7 @@ struct Verdict {
 // nonlinear models, in stop and in hold mode, the paper's scheme and CVODE.
 std::vector<std::string> classes_of(const io::Maneuver& m) {
   const std::string method = inverse::to_string(m.solver.method);
-  const std::string kind = m.nonlinear.has_value() ? "nonlinear" : "linear";
+  const std::string kind = m.model.as<io::HelisimFile>() ? "nonlinear" : "linear";
   const std::string mode =
       m.solver.tss.saturation == inverse::SaturationMode::kHold ? "hold" : "stop";
   std::vector<std::string> c = {method + " " + kind + " " + mode};
@@ -219,7 +206,7 @@ bool names_a_field_of(const std::string& message, const std::string& text) {
 // depends on the machine): a set-up allowance (the trim and the first interval's attempts,
 // measured at most 14 256 for a run that fails at once) plus a rate in forward simulations (one
 // RK4 flight of the maneuver: 4 evaluations per integration step) per simulated second. The
-// methods' known costs (README, Benchmarks): TSS 3.5-5 on the paper's maneuvers, 13 with fresh
+// methods' known costs (docs, Benchmarks): TSS 3.5-5 on the paper's maneuvers, 13 with fresh
 // Jacobians; LO 20-22 at its default look-ahead, which sets its cost (delta_tau / delta_t
 // integrations of a step per Newton iteration); the integration method about 8. The generator's
 // odd settings cost more, and hold mode more again (the box-constrained Gauss-Newton iterates
@@ -274,19 +261,18 @@ Verdict check(const std::vector<Entry>& entries) {
     return fail(std::string("parsing threw ") + e.what());
   }
   inverse::InverseResult r;
+  std::string model_name;
   try {
-    r = std::visit(
-        [&](const auto& model) {
-          return inverse::solve(model, *m.trajectory, m.constraint, m.solver);
-        },
-        io::make_any_model(m));
+    io::FlownManeuver flown = io::solve_maneuver(m);
+    r = std::move(flown.result);
+    model_name = flown.model_name;
   } catch (const std::exception& e) {
     return fail(std::string("solve threw ") + e.what());
   }
   const Work work = work_of(m, r);
   if (std::getenv("TSS_PROPERTY_PROFILE")) {  // the cost of each case, to plan the suite's
     std::printf("work %s %s%s: %.1f s flown, %.0f evaluations (cap %.0f), %.3f s CPU\n",
-                inverse::to_string(m.solver.method), io::model_name(io::make_any_model(m)).c_str(),
+                inverse::to_string(m.solver.method), model_name.c_str(),
                 m.solver.tss.saturation == inverse::SaturationMode::kHold ? " hold" : "",
                 r.end_time_s, work.evaluations, work.cap, r.stats.cpu_total());
   }

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "model_fixtures.hpp"
-#include "tss/model/helicopter.hpp"
+#include "tss/models/linear_aero/helicopter.hpp"
 #include "tss/sim/counted_dynamics.hpp"
 #include "tss/sim/rk4.hpp"
 

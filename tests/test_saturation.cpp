@@ -7,9 +7,9 @@
 
 #include "model_fixtures.hpp"
 #include "tss/core/units.hpp"
-#include "tss/inverse/compiled_models.hpp"
 #include "tss/inverse/fast_problem.hpp"
 #include "tss/inverse/slow_problem.hpp"
+#include "tss/models/compiled_models.hpp"
 #include "tss/trajectory/maneuvers.hpp"
 
 using namespace tss;
@@ -88,7 +88,7 @@ TEST(HeldFastProblem, BeyondThePositionLimitsNoPointOfTheBoxDoesBetter) {
   const auto& lim = c.model.limits();
   auto cost = [&](const Eigen::Vector3d& u) {
     return attitude_residual(fast.integrate(c.trim.x, 0.0, c.commands, u), c.target,
-                             c.options.saturation_rate_time_s)
+                             c.options.hold.fast_rate_time_s)
         .squaredNorm();
   };
   const double held_cost = cost(r.fast_controls);
@@ -151,7 +151,7 @@ TEST(HeldFastProblem, ARateLimitIsABoxAroundThePreviousControls) {
   EXPECT_EQ(r.held_kind[0], inverse::LimitKind::kRate);
   auto cost = [&](const Eigen::Vector3d& u) {
     return attitude_residual(fast.integrate(c.trim.x, 0.0, c.commands, u), c.target,
-                             c.options.saturation_rate_time_s)
+                             c.options.hold.fast_rate_time_s)
         .squaredNorm();
   };
   const double held_cost = cost(r.fast_controls);
@@ -193,7 +193,7 @@ void expect_held_point_beats_its_box(double horizon_s) {
   const Trimmed t = hover_trim(m);
   inverse::TssOptions o;
   o.saturation = inverse::SaturationMode::kHold;
-  o.saturation_horizon_s = horizon_s;
+  o.hold.horizon_s = horizon_s;
   const inverse::Constraint heading{core::ExtraCondition::kHeading, 0.0};
   sim::CountedDynamics<Model> f(m);
   inverse::SlowProblem<Model> slow(f, o, heading, t.x, t.u);
@@ -214,7 +214,7 @@ void expect_held_point_beats_its_box(double horizon_s) {
   const auto& lim = m.limits();
   EXPECT_LE(sol.z(0), lim.max(core::kDeltaC) + 1e-12);
 
-  const double w = o.saturation_extra_weight_m_per_rad;
+  const double w = o.hold.extra_weight_m_per_rad;
   const double tau = 1.0 / o.drift_bandwidth_rad_s;
   const double h = horizon_s;
   auto cost = [&](const inverse::SlowControl& z, bool* feasible) {
@@ -239,7 +239,7 @@ void expect_held_point_beats_its_box(double horizon_s) {
   bool feasible = false;
   const double held_cost = cost(sol.z, &feasible);
   EXPECT_TRUE(feasible);
-  const double turn = o.saturation_attitude_rate_rad_s * o.slow_step_s;
+  const double turn = o.hold.attitude_rate_rad_s * o.slow_step_s;
   const int n = 8;
   for (int a = 0; a <= n; ++a)
     for (int b = 0; b <= n; ++b)

@@ -11,7 +11,7 @@
 
 #include "model_fixtures.hpp"
 #include "tss/core/units.hpp"
-#include "tss/inverse/compiled_models.hpp"
+#include "tss/models/compiled_models.hpp"
 #include "tss/trajectory/maneuvers.hpp"
 
 using namespace tss;

@@ -6,8 +6,8 @@
 
 #include "model_fixtures.hpp"
 #include "tss/core/units.hpp"
-#include "tss/model/helicopter.hpp"
 #include "tss/model/trim.hpp"
+#include "tss/models/linear_aero/helicopter.hpp"
 #include "tss/sim/forward_simulation.hpp"
 
 using namespace tss;

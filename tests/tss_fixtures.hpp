@@ -3,10 +3,10 @@
 #include <memory>
 
 #include "model_fixtures.hpp"
-#include "tss/inverse/compiled_models.hpp"  // the solvers compiled once (extern templates)
 #include "tss/inverse/initial_condition.hpp"
 #include "tss/inverse/metrics.hpp"
 #include "tss/inverse/tss_solver.hpp"
+#include "tss/models/compiled_models.hpp"  // the solvers compiled once (extern templates)
 #include "tss/trajectory/maneuvers.hpp"
 
 namespace tss::test {

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The README's benchmark tables, from one run of build/release/bench/tss_bench.
+"""The docs' benchmark tables, from one run of build/release/bench/tss_bench.
 
 Usage: python3 tools/bench_tables.py [--nonlinear] [--min-time SECONDS]
 Prints the Markdown table of the linear-aero Bo-105's benchmarks (or, with --nonlinear, the

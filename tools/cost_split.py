@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Where a solve's derivative evaluations go, by phase, for the README (checked in CI).
+"""Where a solve's derivative evaluations go, by phase, for the docs (checked in CI).
 
 Usage: python3 tools/cost_split.py [MANEUVER.yaml ...] [-- TSS_INVERSE_ARGS...]
    (default data/maneuvers/hurdle_hop.yaml and data/maneuvers/side_step.yaml; standard library)

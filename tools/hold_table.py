@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The README's table of maneuvers beyond the limits, flown in stop and in hold mode.
+"""The docs' table of maneuvers beyond the limits, flown in stop and in hold mode.
 
 Usage: python3 tools/hold_table.py [BUILD_DIR]   (default build/release; standard library only)
 Runs `tss_inverse examples/saturation/NAME.yaml --saturation stop|hold --report r.json` for each

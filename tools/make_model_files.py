@@ -2,7 +2,7 @@
 """Regenerate data/models/{bo105,lynx,puma}.yaml from data/sources/helisim-linear-models.yaml.
 
 The published A and B tables are copied verbatim; the conversion to aerodynamic derivatives
-happens in C++ (include/tss/model/helisim_table.hpp), where it is tested. This script adds the
+happens in C++ (include/tss/model/padfield_table.hpp), where it is tested. This script adds the
 absolute trim controls and the control ranges, which the tables do not give (see ASSUMPTIONS).
 Usage: python3 tools/make_model_files.py [SOURCE.yaml [OUT_DIR]]
   (defaults: data/sources/helisim-linear-models.yaml and data/models; needs PyYAML)
@@ -21,7 +21,7 @@ ASSUMED_LIMITS_DEG = {  # no source in the source data: a stated assumption, the
 }
 # No source gives actuator rates for these helicopters either: each control's full range per
 # second, an order of magnitude of helicopter primary servos and pilot inputs, far above the
-# 0.1-10 deg/s the shipped maneuvers demand (README, actuator limits), so that they bind only
+# 0.1-10 deg/s the shipped maneuvers demand (docs, actuator limits), so that they bind only
 # where a study makes them tighter (model.control_rate_limits_deg_s in a maneuver).
 ASSUMED_RATE_LIMITS_DEG_S = {n: hi - lo for n, (lo, hi) in ASSUMED_LIMITS_DEG.items()}
 NATIVE = ["theta_0", "theta_1s", "theta_1c", "theta_0tr"]
@@ -57,7 +57,7 @@ def main():
         out.append("# Units SI; angles rad. Regenerate with tools/make_model_files.py.")
         out.append("# Orders (Padfield): states [u, w, q, theta, v, p, phi, r];")
         out.append("#   rows [X, Z, M, theta_dot, Y, L, phi_dot, N]; controls [theta_0, theta_1s, theta_1c, theta_0tr].")
-        out.append("# Roles (include/tss/model/helisim_table.hpp): delta_A = theta_1c, delta_B = theta_1s,")
+        out.append("# Roles (include/tss/model/padfield_table.hpp): delta_A = theta_1c, delta_B = theta_1s,")
         out.append("#   delta_C = theta_0, delta_P = theta_0tr, native signs kept (theta_1c > 0 rolls left,")
         out.append("#   theta_0tr > 0 yaws nose right: opposite to the paper's stick conventions for A and P).")
         out.append("# The A rows contain trim kinematic and gravity terms; the loader removes them.")
@@ -65,7 +65,7 @@ def main():
         out.append("# ASSUMPTION (no source): control ranges below are not published with these tables.")
         out.append("#   They are the same assumed blade-pitch ranges for all three helicopters.")
         out.append("# ASSUMPTION (no source): control rate limits below are each control's full range per")
-        out.append("#   second (order of magnitude of helicopter primary servos; README, actuator limits).")
+        out.append("#   second (order of magnitude of helicopter primary servos; docs, actuator limits).")
         if key == "bo105":
             out.append("# trim_controls_deg: Bo-105 flight-test trim (Padfield Ch. 4 figures, digitised in")
             out.append("#   data/sources/helisim-linear-models.yaml), interpolated linearly in speed,")

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The nonlinear Bo-105's level-flight trim beside the flight test (README figure).
+"""The nonlinear Bo-105's level-flight trim beside the flight test (docs figure).
 
 Usage: /usr/bin/python3 tools/plot_trim_validation.py [BUILD_DIR] [-o docs/figures]
 Model curves: `tss_inverse trim --model bo105_nonlinear --speed V --json` from 0 to 110 kt;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates the README's figures in docs/figures: the hurdle-hop (tss and lo overlaid), the
+# Regenerates the docs' figures in docs/figures: the hurdle-hop (tss and lo overlaid), the
 # sideslip-constrained slalom (tss) and the hurdle-hop beyond the collective in hold mode,
 # from the release build, drawn by the package's plot module in .venv (scripts/setup); and the
 # hurdle-hop envelope study (examples/agility).
@@ -15,7 +15,7 @@ trap 'rm -rf "$work"' EXIT
 "$python" -m tss_inverse.plot "$work/hop_tss.csv" "$work/hop_lo.csv" --label tss --label lo \
   --name hurdle_hop -o docs/figures
 "$python" -m tss_inverse.plot "$work/slalom_tss.csv" --label tss --name slalom -o docs/figures
-# The hurdle-hop beyond the collective, held at the limits (README, actuator limits): with
+# The hurdle-hop beyond the collective, held at the limits (docs, actuator limits): with
 # the model file's rate limits (the figure), on the nonlinear Bo-105 too, and with position
 # limits only (numbers only).
 "$exe" examples/saturation/hurdle_hop_60m_10s_position_limits.yaml -o "$work/hop_held.csv" \
@@ -62,4 +62,4 @@ print(f"slalom: bank {min(slalom['phi_deg']):.1f} to {max(slalom['phi_deg']):.1f
       f"altitude error {worst(slalom['R_D'], slalom['R_D_des']):.3f} m")
 PY
 "$python" tools/plot_trim_validation.py -o docs/figures  # the nonlinear Bo-105 trim
-"$python" examples/agility/envelope.py  # the hurdle-hop envelope (README, Python package)
+"$python" examples/agility/envelope.py  # the hurdle-hop envelope (docs, Python package)

@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
-"""Runs tss_inverse on the shipped maneuvers and prints the README's result tables (Markdown).
+"""Runs tss_inverse on the shipped maneuvers and prints the docs' result tables (Markdown).
 
 Usage: python3 tools/results_table.py [BUILD_DIR] [--SECTION ...]   (default build/release;
 needs only the standard library). Each figure is read from the command's JSON report. With no
 section every table is printed, each after its name; --bo105, --bo105-paper, --vehicles,
 --attitude-filter, --attitude-filter-vehicles, --attitude-filter-lead, --methods, --lo-delay,
 --fast-control-forces and --nonlinear (the paper's maneuvers on the Helisim-level models,
-three methods) print one each: the README's blocks, checked by tools/doc_figures.py.
+three methods) print one each: the docs' blocks, checked by tools/doc_figures.py.
 """
 import json
 import pathlib

@@ -8,11 +8,12 @@
 #include <ctime>
 #include <filesystem>
 #include <string>
+#include <vector>
 
-#include "tss/inverse/compiled_models.hpp"
 #include "tss/io/input_error.hpp"
 #include "tss/io/maneuver_file.hpp"
 #include "tss/io/run_output.hpp"
+#include "tss/io/solve_maneuver.hpp"
 
 namespace tss::app {
 
@@ -52,25 +53,56 @@ class ProgressBar {
 
 int run_command(int argc, char** argv) {
   CLI::App app{"Inverse simulation of a rotorcraft maneuver", "tss_inverse"};
-  std::string maneuver_path, csv_path, report_path, method, lo_solver;
-  bool drift = false, no_drift = false, quiet = false;
+  std::string maneuver_path, csv_path, report_path;
+  bool quiet = false;
+  // Each flag is an override of the file's key (io::Override, as Python's keyword overrides):
+  // its value is checked as if the file said it, and an error names it.
+  std::vector<io::Override> overrides;
+  auto override_option = [&](const char* flag, const char* key, const char* help) {
+    return app.add_option_function<std::string>(
+        flag,
+        [&overrides, key](const std::string& v) {
+          overrides.push_back({key, v});
+        },
+        help);
+  };
   app.add_option("maneuver", maneuver_path, "maneuver YAML file")->required();
   app.add_option("-o,--output", csv_path, "CSV output (default: <stem>.csv)");
-  app.add_option("--method", method, "tss | lo | integration (overrides solver.method)")
+  override_option("--method", "solver.method", "tss | lo | integration (overrides solver.method)")
       ->check(CLI::IsMember({"tss", "lo", "integration"}));
-  app.add_option(
-         "--lo-solver", lo_solver,
-         "newton | slsqp: how lo and integration solve each step (overrides solver.lo_solver)")
+  override_option(
+      "--lo-solver", "solver.lo_solver",
+      "newton | slsqp: how lo and integration solve each step (overrides solver.lo_solver)")
       ->check(CLI::IsMember({"newton", "slsqp"}));
-  auto* d = app.add_flag("--drift-correction", drift,
-                         "each slow interval starts from the simulated state");
-  auto* nd = app.add_flag("--no-drift-correction", no_drift, "the paper's open-loop scheme");
+  auto* d = app.add_flag_callback(
+      "--drift-correction",
+      [&] {
+        overrides.push_back({"solver.drift_correction", "true"});
+      },
+      "each slow interval starts from the simulated state");
+  auto* nd = app.add_flag_callback(
+      "--no-drift-correction",
+      [&] {
+        overrides.push_back({"solver.drift_correction", "false"});
+      },
+      "the paper's open-loop scheme");
   d->excludes(nd);
-  std::string saturation;
-  app.add_option("--saturation", saturation,
-                 "stop | hold: a control at its position or rate limit ends the run, or is "
-                 "held there (overrides solver.saturation)")
+  override_option("--saturation", "solver.saturation",
+                  "stop | hold: a control at its position or rate limit ends the run, or is "
+                  "held there (overrides solver.saturation)")
       ->check(CLI::IsMember({"stop", "hold"}));
+  override_option("--slow-step", "solver.slow_step", "Delta_t, s (overrides solver.slow_step)");
+  override_option("--fast-intervals", "solver.fast_intervals",
+                  "N = Delta_t / delta_t (overrides solver.fast_intervals)");
+  app.add_option_function<std::vector<std::string>>(
+      "--set",
+      [&](const std::vector<std::string>& settings) {
+        for (const auto& s : settings) {
+          const auto eq = s.find('=');
+          overrides.push_back({s.substr(0, eq), eq == std::string::npos ? "" : s.substr(eq + 1)});
+        }
+      },
+      "KEY=VALUE: any field of the file, as a dotted key (trajectory.height=30); repeatable");
   app.add_option("--report", report_path, "write the JSON report");
   app.add_flag("-q,--quiet", quiet, "print nothing but errors");
   try {
@@ -81,36 +113,18 @@ int run_command(int argc, char** argv) {
 
   io::Maneuver m;
   try {
-    m = io::load_maneuver_file(maneuver_path);
+    m = io::load_maneuver_file(maneuver_path, overrides);
   } catch (const io::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
-    return kInvalidInput;
-  }
-  if (method == "tss") m.solver.method = inverse::Method::kTss;
-  if (method == "lo") m.solver.method = inverse::Method::kLo;
-  if (method == "integration") m.solver.method = inverse::Method::kIntegration;
-  if (lo_solver == "newton") m.solver.lo_solver = inverse::LoOptions::StepSolver::kNewton;
-  if (lo_solver == "slsqp") m.solver.lo_solver = inverse::LoOptions::StepSolver::kSlsqp;
-  if (saturation == "stop") m.solver.tss.saturation = inverse::SaturationMode::kStop;
-  if (saturation == "hold") m.solver.tss.saturation = inverse::SaturationMode::kHold;
-  if (drift) m.solver.tss.drift_correction = true;
-  if (no_drift) m.solver.tss.drift_correction = false;
-  if (std::string why;
-      !m.solver.is_valid(&why)) {  // --method lo with a delay the file did not check
-    std::fprintf(stderr, "error: %s:1: solver.lo_delay: %s\n", maneuver_path.c_str(), why.c_str());
     return kInvalidInput;
   }
   if (csv_path.empty()) csv_path = m.csv_path.empty() ? m.stem + ".csv" : m.csv_path;
 
   const std::clock_t c0 = std::clock();
-  const io::AnyModel model = io::make_any_model(m);
   ProgressBar progress(!quiet && isatty(STDERR_FILENO));
   m.solver.progress = progress.callback();
-  const inverse::InverseResult result = std::visit(
-      [&](const auto& flown) {
-        return inverse::solve(flown, *m.trajectory, m.constraint, m.solver);
-      },
-      model);
+  const io::FlownManeuver flown = io::solve_maneuver(m);
+  const inverse::InverseResult& result = flown.result;
   progress.finish();
   const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   if (!io::was_flown(result)) {  // nothing to write
@@ -118,7 +132,7 @@ int run_command(int argc, char** argv) {
     return result.status == core::SolverStatus::kInvalidInput ? kInvalidInput : kInverseFailed;
   }
 
-  const io::RunDescription run{&m, io::model_name(model), &io::model_limits(model), &result, cpu};
+  const io::RunDescription run{&m, flown.model_name, &flown.limits, &result, cpu};
   try {
     io::write_csv(csv_path, run);
     if (!report_path.empty()) io::write_report(report_path, run);

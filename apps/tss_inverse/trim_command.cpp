@@ -4,10 +4,11 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "model_argument.hpp"
 #include "tss/core/units.hpp"
+#include "tss/io/trim_report.hpp"
 #include "tss/model/linearize.hpp"
 #include "tss/model/trim.hpp"
+#include "tss/models/compiled_models.hpp"
 #include "tss/sim/forward_simulation.hpp"
 
 namespace tss::app {
@@ -20,87 +21,41 @@ struct TrimSettings {
   bool json = false;
 };
 
-// What only the nonlinear model knows about its trim: rotor power, inflow, flapping.
+// The text form of the trim report (io::trim_report), then the trim flown open loop.
 template <typename Model>
-void add_rotor_state(const Model&, const model::StateOf<Model>&, const core::Control&,
-                     nlohmann::json&) {}
-template <model::helisim::InflowKind K>
-void add_rotor_state(const model::helisim::HelisimModel<K>& m,
-                     const model::StateOf<model::helisim::HelisimModel<K>>& x,
-                     const core::Control& u, nlohmann::json& j) {
-  const auto e = m.evaluate(x, u);
-  j["rotor"] = {{"main_rotor_power_kW", e.main_rotor_power_W / 1000.0},
-                {"tail_rotor_power_kW", e.tail_rotor_power_W / 1000.0},
-                {"total_power_kW", (e.main_rotor_power_W + e.tail_rotor_power_W) / 1000.0},
-                {"thrust_coefficient", e.disc.C_T},
-                {"inflow_lambda_i0", e.disc.lambda_i0},
-                {"inflow_gradient_kx", e.disc.k_x},
-                {"tail_rotor_inflow_lambda_i", e.tail_rotor_lambda_i},
-                {"flapping_deg",
-                 {{"beta_0", core::rad_to_deg(e.flapping_shaft(0))},
-                  {"beta_1c", core::rad_to_deg(e.flapping_shaft(1))},
-                  {"beta_1s", core::rad_to_deg(e.flapping_shaft(2))}}}};
-}
-
-template <typename Model>
-int trim_and_report(const Model& m, const TrimSettings& s) {
-  model::TrimRequest request{.speed_mps = s.speed_mps};
-  if (s.speed_mps < 1.0) request.condition = core::ExtraCondition::kHeading;
-  const auto t = model::trim(m, request);
-  const bool converged = t.status == core::SolverStatus::kConverged;
-  const auto poles = model::eigenvalues(model::linearize(m, t.state, t.control).A);
-  if (s.json) {
-    nlohmann::json j;
-    j["model"] = m.name();
-    j["speed_mps"] = s.speed_mps;
-    j["status"] = std::string(core::to_string(t.status));
-    j["iterations"] = t.iterations;
-    j["residual"] = t.residual_norm;
-    j["attitude_deg"] = {{"phi", core::rad_to_deg(t.state(core::kPhi))},
-                         {"theta", core::rad_to_deg(t.state(core::kTheta))},
-                         {"psi", core::rad_to_deg(t.state(core::kPsi))}};
-    for (int i = 0; i < core::kControlSize; ++i) {
-      j["controls"][std::string(core::kControlNames[i])] = {
-          {"rad", t.control(i)},
-          {"deg", core::rad_to_deg(t.control(i))},
-          {"fraction", m.limits().fraction(i, t.control(i))}};
-    }
-    for (int i = 0; i < poles.size(); ++i) j["poles"].push_back({poles(i).real(), poles(i).imag()});
-    if (converged) add_rotor_state(m, t.state, t.control, j);
-    std::printf("%s\n", j.dump(2).c_str());
-    return converged ? 0 : 3;
-  }
+int report_and_fly(const Model& m, const io::JsonReport& report, const TrimSettings& s) {
+  const auto j = nlohmann::json::parse(report.json);
   std::printf("%s, %.2f m/s: trim %s after %d Newton iterations, residual %.1e\n", m.name().c_str(),
-              s.speed_mps, std::string(core::to_string(t.status)).c_str(), t.iterations,
-              t.residual_norm);
-  std::printf("  attitude  phi %.3f deg  theta %.3f deg  psi %.3f deg\n",
-              core::rad_to_deg(t.state(core::kPhi)), core::rad_to_deg(t.state(core::kTheta)),
-              core::rad_to_deg(t.state(core::kPsi)));
+              s.speed_mps, j["status"].get<std::string>().c_str(), j["iterations"].get<int>(),
+              j["residual"].get<double>());
+  const auto& a = j["attitude_deg"];
+  std::printf("  attitude  phi %.3f deg  theta %.3f deg  psi %.3f deg\n", a["phi"].get<double>(),
+              a["theta"].get<double>(), a["psi"].get<double>());
   for (int i = 0; i < core::kControlSize; ++i) {
+    const auto& c = j["controls"][std::string(core::kControlNames[i])];
     std::printf("  %-8s %8.4f rad (%7.3f deg, %+.3f of range)\n",
-                std::string(core::kControlNames[i]).c_str(), t.control(i),
-                core::rad_to_deg(t.control(i)), m.limits().fraction(i, t.control(i)));
+                std::string(core::kControlNames[i]).c_str(), c["rad"].get<double>(),
+                c["deg"].get<double>(), c["fraction"].get<double>());
   }
-  if (converged) {
-    nlohmann::json rotor;
-    add_rotor_state(m, t.state, t.control, rotor);
-    if (rotor.contains("rotor")) {
-      const auto& r = rotor["rotor"];
-      std::printf(
-          "  rotor     power %.1f kW (main %.1f, tail %.1f), lambda_i0 %.5f, beta_0 %.3f deg, "
-          "beta_1c %.3f deg, beta_1s %.3f deg\n",
-          r["total_power_kW"].get<double>(), r["main_rotor_power_kW"].get<double>(),
-          r["tail_rotor_power_kW"].get<double>(), r["inflow_lambda_i0"].get<double>(),
-          r["flapping_deg"]["beta_0"].get<double>(), r["flapping_deg"]["beta_1c"].get<double>(),
-          r["flapping_deg"]["beta_1s"].get<double>());
-    }
+  if (j.contains("rotor")) {
+    const auto& r = j["rotor"];
+    std::printf(
+        "  rotor     power %.1f kW (main %.1f, tail %.1f), lambda_i0 %.5f, beta_0 %.3f deg, "
+        "beta_1c %.3f deg, beta_1s %.3f deg\n",
+        r["total_power_kW"].get<double>(), r["main_rotor_power_kW"].get<double>(),
+        r["tail_rotor_power_kW"].get<double>(), r["inflow_lambda_i0"].get<double>(),
+        r["flapping_deg"]["beta_0"].get<double>(), r["flapping_deg"]["beta_1c"].get<double>(),
+        r["flapping_deg"]["beta_1s"].get<double>());
   }
   std::printf("  poles:");
-  for (int i = 0; i < poles.size(); ++i)
-    std::printf(" %.4f%+.4fi", poles(i).real(), poles(i).imag());
+  for (const auto& p : j["poles"])
+    std::printf(" %.4f%+.4fi", p[0].get<double>(), p[1].get<double>());
   std::printf("\n");
-  if (!converged) return 3;
+  if (!report.converged) return 3;
 
+  model::TrimRequest request{.speed_mps = s.speed_mps};
+  if (s.speed_mps < 1.0) request.condition = core::ExtraCondition::kHeading;
+  const auto t = model::trim(m, request);  // the state the report's numbers came from
   const auto run = sim::simulate(m, t.state, sim::ConstantControl{t.control}, 0.0, s.duration_s);
   const core::Vector3<double> expected =
       core::position_I(t.state) + s.duration_s * core::velocity_I(t.state);
@@ -134,11 +89,16 @@ int trim_command(int argc, char** argv) {
   }
   try {
     const io::ModelSource source =
-        load_model_argument(model_file.empty() ? model_name : model_file);
+        io::load_named_model(model_file.empty() ? model_name : model_file);
     const auto selection =
         interpolate ? model::ConditionSelection::kInterpolate : model::ConditionSelection::kNearest;
+    const io::JsonReport report = io::trim_report(source, s.speed_mps, selection);
+    if (s.json) {
+      std::printf("%s\n", report.json.c_str());
+      return report.converged ? 0 : 3;
+    }
     const io::AnyModel m = io::make_any_model(source, s.speed_mps, selection);
-    return std::visit([&](const auto& model) { return trim_and_report(model, s); }, m);
+    return std::visit([&](const auto& model) { return report_and_fly(model, report, s); }, m);
   } catch (const std::exception& e) {  // io::InputError included: its what() is FILE:LINE: ...
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

@@ -3,11 +3,12 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
-#include "model_argument.hpp"
 #include "tss/analysis/table_comparison.hpp"
 #include "tss/analysis/trim_comparison.hpp"
 #include "tss/io/flight_test_file.hpp"
 #include "tss/io/input_error.hpp"
+#include "tss/io/trim_report.hpp"
+#include "tss/models/compiled_models.hpp"
 
 namespace tss::app {
 
@@ -130,17 +131,25 @@ int validate_command(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 1;
   }
   try {
-    const io::ModelSource source = load_model_argument(model_name);
-    if (!source.is_nonlinear()) {
+    const io::ModelSource source = io::load_named_model(model_name);
+    const auto* nonlinear = source.as<io::HelisimFile>();
+    if (!nonlinear) {
       std::fprintf(stderr, "error: %s is not a nonlinear model\n", model_name.c_str());
       return 2;
     }
     if (tables_name.empty()) tables_name = model_name.substr(0, model_name.find("_nonlinear"));
-    const model::Helicopter tables = load_model_argument(tables_name).linear.value();
+    const io::ModelSource tables_source = io::load_named_model(tables_name);
+    const auto* published = tables_source.as<model::Helicopter>();
+    if (!published) {
+      std::fprintf(stderr, "error: %s has no published tables (not a model of linear tables)\n",
+                   tables_name.c_str());
+      return 2;
+    }
+    const model::Helicopter& tables = *published;
     if (flight_test_key.empty()) flight_test_key = tables_name;
     if (flight_test_path.empty())
       flight_test_path = io::data_directory() + "/sources/helisim-configuration.yaml";
-    const io::NonlinearModel m(source.nonlinear->configuration);
+    const io::NonlinearModel m(nonlinear->configuration);
     std::printf("## %s beside %s\n\n", m.name().c_str(), tables.name.c_str());
     Tally trim, derivatives, modes;
     std::vector<analysis::TrimCurve> curves;

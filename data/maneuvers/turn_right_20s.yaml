@@ -19,5 +19,5 @@ solver:
   integration_step: 0.03125
   drift_correction: true
   # The 20 s turn is the most aggressive case: a faster attitude-command filter (lag 2 zeta /
-  # omega_n = 0.067 s instead of 0.1 s) keeps it within 1 m (README, filter study).
+  # omega_n = 0.067 s instead of 0.1 s) keeps it within 1 m (docs, filter study).
   attitude_filter_frequency: 30

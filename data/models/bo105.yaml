@@ -5,7 +5,7 @@
 # Units SI; angles rad. Regenerate with tools/make_model_files.py.
 # Orders (Padfield): states [u, w, q, theta, v, p, phi, r];
 #   rows [X, Z, M, theta_dot, Y, L, phi_dot, N]; controls [theta_0, theta_1s, theta_1c, theta_0tr].
-# Roles (include/tss/model/helisim_table.hpp): delta_A = theta_1c, delta_B = theta_1s,
+# Roles (include/tss/model/padfield_table.hpp): delta_A = theta_1c, delta_B = theta_1s,
 #   delta_C = theta_0, delta_P = theta_0tr, native signs kept (theta_1c > 0 rolls left,
 #   theta_0tr > 0 yaws nose right: opposite to the paper's stick conventions for A and P).
 # The A rows contain trim kinematic and gravity terms; the loader removes them.
@@ -13,7 +13,7 @@
 # ASSUMPTION (no source): control ranges below are not published with these tables.
 #   They are the same assumed blade-pitch ranges for all three helicopters.
 # ASSUMPTION (no source): control rate limits below are each control's full range per
-#   second (order of magnitude of helicopter primary servos; README, actuator limits).
+#   second (order of magnitude of helicopter primary servos; docs, actuator limits).
 # trim_controls_deg: Bo-105 flight-test trim (Padfield Ch. 4 figures, digitised in
 #   data/sources/helisim-linear-models.yaml), interpolated linearly in speed,
 #   extrapolated linearly past 100 kt.

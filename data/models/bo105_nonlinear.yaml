@@ -1,4 +1,4 @@
-# MBB Bo-105: Helisim-level nonlinear model for tss-inverse (include/tss/model/helisim/).
+# MBB Bo-105: Helisim-level nonlinear model for tss-inverse (include/tss/models/helisim/).
 # Every number comes from data/sources/helisim-configuration.yaml, block `bo105`
 # (Padfield, Helicopter Flight Dynamics, App. 4B, as transcribed in the public HEROES
 # toolbox, heroes/heroesData/rigidHe/rigidBo105.m and PadBo105Fus.m). Units SI, angles
@@ -90,7 +90,7 @@ fuselage:
   # rotor-dominated derivative agrees within a few per cent. Multiplying M and N by one foot
   # in metres (0.3048) brings M_w, M_u and N_v at 20-100 kt within 1-19% of the table (M_w 26% and 51% low at
   # 120 and 140 kt): we read
-  # the transcribed moments as N ft. README "Nonlinear Bo-105: validation" shows both; the
+  # the transcribed moments as N ft. docs "Nonlinear Bo-105: validation" shows both; the
   # comparison test (tests/test_helisim_validation.cpp) uses this file as shipped.
   moment_scale: 0.3048
 tailplane:

@@ -5,14 +5,14 @@
 // Helisim Bo-105, App. 4B.1 and 4B.3 for mass, inertia, A and B; the flight-test trim of
 // Ch. 4 for the trim controls; the control ranges there are an ASSUMPTION of that file).
 #include <tss/core/units.hpp>
-#include <tss/model/helisim_table.hpp>
-#include <tss/model/linear_aero_model.hpp>
+#include <tss/model/padfield_table.hpp>
+#include <tss/models/linear_aero/linear_aero_model.hpp>
 
 namespace custom {
 
 inline tss::model::LinearAeroModel bo105_at_60_knots() {
   using namespace tss;
-  model::helisim::Table table;
+  model::padfield::Table table;
   table.speed_mps = core::knots_to_mps(60.0);
   // Padfield's orders: states [u, w, q, theta, v, p, phi, r]; rows [X, Z, M, theta_dot, Y, L,
   // phi_dot, N]; controls [theta_0, theta_1s, theta_1c, theta_0tr].
@@ -41,7 +41,7 @@ inline tss::model::LinearAeroModel bo105_at_60_knots() {
   limits.max = core::Control(8.0, 12.0, 24.0, 25.0) * core::kDegToRad;
   return model::LinearAeroModel(
       "MBB Bo-105 (60 kt)", mass, 9.81,
-      model::helisim::flight_condition_from_table(table, trim_deg * core::kDegToRad), limits);
+      model::padfield::flight_condition_from_table(table, trim_deg * core::kDegToRad), limits);
 }
 
 }  // namespace custom

@@ -3,7 +3,7 @@
 # reaches its 24 deg limit (exit 3); with hold (set here) it runs to the end with every control
 # inside its position and rate limits (the model file's assumed rates), reports the intervals
 # it held, and comes back to the path: under 1 m within 10 s of the last saturation, on the
-# linear and the nonlinear Bo-105 (README, actuator limits; examples/saturation/recovery.py
+# linear and the nonlinear Bo-105 (docs, actuator limits; examples/saturation/recovery.py
 # flies the family of hops around it). Nothing here is tuned: the solver keys are defaults.
 # Flown by tests/test_cli_saturation.cpp.
 name: hurdle-hop-60m-10s

@@ -1,4 +1,4 @@
-"""Cost of the Python layer, measured in one run (README, Python package):
+"""Cost of the Python layer, measured in one run (docs, Python package):
 
 1. overhead: the shipped hurdle-hop solved N times through tss_inverse.solve (path in, Result
    out, report parsed) against the same parse-and-solve N times in C++ alone

@@ -11,12 +11,15 @@
 #include <chrono>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 
 #include "run.hpp"
 #include "tss/core/state.hpp"
 #include "tss/inverse/summary.hpp"
+#include "tss/io/input_error.hpp"
 #include "tss/io/model_file.hpp"
+#include "tss/io/trim_report.hpp"
 
 namespace nb = nanobind;
 using tss::python::Run;
@@ -53,6 +56,31 @@ double cpp_solve_seconds(const std::string& text, const std::string& label,
   for (int i = 0; i < repetitions; ++i)
     tss::python::solve_maneuver(text, label, base_directory, {});
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// trim() and analyze() of the package: the command's --json reports, from the library (no
+// process). An input problem is std::invalid_argument with the command's words.
+std::pair<std::string, bool> trim_json(const std::string& model, double speed_mps,
+                                       bool interpolate) {
+  try {
+    const auto selection = interpolate ? tss::model::ConditionSelection::kInterpolate
+                                       : tss::model::ConditionSelection::kNearest;
+    const auto report =
+        tss::io::trim_report(tss::io::load_named_model(model), speed_mps, selection);
+    return {report.json, report.converged};
+  } catch (const tss::io::InputError& e) {
+    throw std::invalid_argument(std::string("error: ") + e.what());
+  }
+}
+
+std::pair<std::string, bool> analysis_json(const std::string& target, double speed_mps,
+                                           bool heading) {
+  try {
+    const auto report = tss::io::analysis_report(target, speed_mps, heading);
+    return {report.json, report.converged};
+  } catch (const tss::io::InputError& e) {
+    throw std::invalid_argument(std::string("error: ") + e.what());
+  }
 }
 
 nb::tuple table(const Run& run) {
@@ -114,6 +142,12 @@ NB_MODULE(_core, m) {
       nb::arg("text"), nb::arg("label"), nb::arg("base_directory"), nb::arg("overrides"),
       nb::call_guard<nb::gil_scoped_release>(),
       "Parse a maneuver with overrides without solving it (ValueError on bad input).");
+  m.def("trim_json", &trim_json, nb::arg("model"), nb::arg("speed_mps"), nb::arg("interpolate"),
+        nb::call_guard<nb::gil_scoped_release>(),
+        "The level-flight trim as `tss_inverse trim --json` prints it, and whether it converged");
+  m.def("analysis_json", &analysis_json, nb::arg("model_or_maneuver"), nb::arg("speed_mps"),
+        nb::arg("heading"), nb::call_guard<nb::gil_scoped_release>(),
+        "Poles and zeros at trim as `tss_inverse analyze --json` prints them, and convergence");
   m.def("cpp_solve_seconds", &cpp_solve_seconds, nb::arg("text"), nb::arg("label"),
         nb::arg("base_directory"), nb::arg("repetitions"), nb::call_guard<nb::gil_scoped_release>(),
         "Wall time of `repetitions` parses and solves in C++ alone (benchmark reference).");

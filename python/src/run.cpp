@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "tss/inverse/compiled_models.hpp"
 #include "tss/io/input_error.hpp"
+#include "tss/io/solve_maneuver.hpp"
 
 namespace tss::python {
 
@@ -35,15 +35,10 @@ Run solve_maneuver(const std::string& yaml_text, const std::string& file_label,
   Run run;
   run.maneuver = parse_or_throw(yaml_text, file_label, base_directory, overrides);
   const double t0 = thread_cpu_seconds();
-  const io::AnyModel model = io::make_any_model(run.maneuver);
-  run.model_name = io::model_name(model);
-  run.limits = io::model_limits(model);
-  run.result = std::visit(
-      [&](const auto& flown) {
-        return inverse::solve(flown, *run.maneuver.trajectory, run.maneuver.constraint,
-                              run.maneuver.solver);
-      },
-      model);
+  io::FlownManeuver flown = io::solve_maneuver(run.maneuver);
+  run.model_name = std::move(flown.model_name);
+  run.limits = flown.limits;
+  run.result = std::move(flown.result);
   run.cpu_seconds = thread_cpu_seconds() - t0;
   const auto status = run.result.status;
   if (status == core::SolverStatus::kInvalidInput) {

@@ -11,6 +11,7 @@ import pytest
 import yaml
 
 import tss_inverse
+import tss_inverse._paths
 from conftest import HOP, MANEUVERS, ROOT, SATURATION
 
 # Report fields that are measurements of the run, not results.
@@ -164,6 +165,29 @@ def test_solve_many_on_threads_gives_the_sequential_results():
     assert sequential[0].report["max_position_error_m"] != sequential[2].report["max_position_error_m"]
 
 
+def test_trim_and_analyze_start_no_process(monkeypatch):
+    def no_process(*args, **kwargs):
+        raise AssertionError("trim/analyze started a process")
+    for name in ("Popen", "run", "call", "check_output"):
+        monkeypatch.setattr(subprocess, name, no_process)
+    monkeypatch.setattr(os, "fork", no_process)
+    monkeypatch.setattr(os, "posix_spawn", no_process)
+    assert tss_inverse.trim("bo105_nonlinear", speed_mps=20.0)["rotor"]["total_power_kW"] > 0
+    assert tss_inverse.analyze(HOP)["outputs"] == "R_N, R_E, R_D, beta"
+
+
+def test_trim_and_analyze_are_what_the_command_prints():
+    # The package's reports and the command's --json come from one C++ function: the same
+    # numbers, compared here with the command run as a user would.
+    for arguments, report in (
+            (["trim", "--model", "lynx", "--speed", "40", "--json"],
+             tss_inverse.trim("lynx", speed_mps=40.0)),
+            (["analyze", str(HOP), "--json"], tss_inverse.analyze(HOP))):
+        printed = subprocess.run([str(tss_inverse._paths.COMMAND), *arguments],
+                                 capture_output=True, text=True, check=True).stdout
+        assert json.loads(printed) == report
+
+
 def test_trim_and_analyze_are_the_commands_subcommands():
     # The hurdle-hop starts level at 30 m/s (aerodynamics of the 60 kt table, the nearest).
     trim = tss_inverse.trim("bo105", speed_mps=30.0)
@@ -186,6 +210,7 @@ def test_trim_and_analyze_are_the_commands_subcommands():
 GIL_PROBE = """
 import os, sys, threading
 import tss_inverse
+import tss_inverse._paths
 fifo, model = sys.argv[1], sys.argv[2]
 maneuver = {"model": {"file": fifo}, "trajectory": {"kind": "hurdle_hop"}}
 results = []

@@ -10,6 +10,7 @@ import pytest
 
 import tss_inverse
 from conftest import HOP, ROOT
+from tss_inverse.sweep import case_row
 
 # 8 heights x 6 hop durations = 48 cases, from easy hops to ones beyond the controls' limits
 # (every one a trajectory the 30 m/s speed can contain).
@@ -127,6 +128,21 @@ def test_hold_rows_carry_the_recovery_time():
         report = tss_inverse.solve(held_hop, {"trajectory.height": row["trajectory.height"]}).report
         assert report["recovery_time_s"] is not None
         assert row["recovery_time_s"] == report["recovery_time_s"]
-        assert row["recovery_time_s"] < 10.0  # back on the path (README, actuator limits)
+        assert row["recovery_time_s"] < 10.0  # back on the path (docs, actuator limits)
     stop = tss_inverse.sweep(HOP, grid={"trajectory.height": [10.0]}, threads=1, progress=False)
     assert math.isnan(stop["recovery_time_s"].iloc[0])
+
+
+def test_the_limit_kind_comes_from_the_result_field_not_the_message():
+    # The hurdle-hop flown by the integration method rate-saturates delta_A at 14.44 s.
+    result = tss_inverse.solve(ROOT / "data" / "maneuvers" / "hurdle_hop.yaml", {"solver.method": "integration"})
+    assert result.report["saturated_limit"] == "rate"
+    class Reworded:  # the result, with a message that says nothing of the limit
+        message = "(reworded)"
+
+        def __getattr__(self, name):
+            return getattr(result, name)
+
+    reworded = Reworded()
+    row = case_row(reworded)
+    assert row["saturated_control"] == "delta_A" and row["saturation_limit"] == "rate"

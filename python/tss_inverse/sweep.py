@@ -46,9 +46,7 @@ def case_row(result: Result) -> dict[str, Any]:
     """The table's columns of one solved case."""
     report = result.report
     control, at = report.get("saturated_control"), report.get("failure_time_s")
-    # Stop mode's message says which limit: "control X rate-saturates at ..." or "saturates".
-    limit = None if control is None else (
-        "rate" if "rate-saturates" in result.message else "position")
+    limit = report.get("saturated_limit")  # stop mode: "position" or "rate"
     if control is None and report.get("saturation_intervals"):  # hold mode: the first held
         first = report["saturation_intervals"][0]
         control, at, limit = first["control"], first["start_s"], first["limit"]

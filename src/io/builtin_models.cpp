@@ -1,14 +1,13 @@
 // Shipped models and where the data directory is.
 #include <unistd.h>
 
-#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <map>
 #include <mutex>
 
 #include "tss/io/input_error.hpp"
 #include "tss/io/model_file.hpp"
+#include "tss/io/model_registry.hpp"
 
 namespace tss::io {
 
@@ -34,22 +33,6 @@ std::string next_to_executable() {
 }
 }  // namespace
 
-std::vector<std::string> builtin_model_names() {
-  return {"bo105", "lynx", "puma", "bo105_nonlinear", "lynx_nonlinear", "puma_nonlinear"};
-}
-
-bool is_nonlinear_builtin(const std::string& name) {
-  const std::string suffix = "_nonlinear";
-  return name.size() > suffix.size() &&
-         name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-std::string builtin_model_list() {
-  std::string list;
-  for (const auto& n : builtin_model_names()) list += (list.empty() ? "" : ", ") + n;
-  return list;
-}
-
 void set_data_directory(const std::string& directory) {
   const std::lock_guard<std::mutex> lock(data_mutex());
   data_override() = directory;
@@ -66,30 +49,15 @@ std::string data_directory() {
 }
 
 model::Helicopter load_builtin_model(const std::string& name) {
-  const auto names = builtin_model_names();
-  if (std::find(names.begin(), names.end(), name) == names.end() || is_nonlinear_builtin(name)) {
-    throw InputError(name, 0,
-                     "unknown built-in linear model '" + name + "' (known: bo105, lynx, puma)");
-  }
-  // Parsed once per file and process: every maneuver names one, and parsing the tables is most
-  // of the cost of reading a maneuver (the fuzzer reads thousands).
-  static std::mutex mutex;
-  static std::map<std::string, model::Helicopter> parsed;
-  const std::string path = data_directory() + "/models/" + name + ".yaml";
-  const std::lock_guard<std::mutex> lock(mutex);
-  const auto found = parsed.find(path);
-  if (found != parsed.end()) return found->second;
-  return parsed.emplace(path, load_model_file(path)).first->second;
+  const ModelSource source = load_builtin_source(name);
+  if (const auto* tables = source.as<model::Helicopter>()) return *tables;
+  throw InputError(name, 0, "'" + name + "' is not a built-in model of linear tables");
 }
 
 HelisimFile load_builtin_helisim(const std::string& name) {
-  const auto names = builtin_model_names();
-  if (std::find(names.begin(), names.end(), name) == names.end() || !is_nonlinear_builtin(name)) {
-    throw InputError(name, 0,
-                     "unknown built-in nonlinear model '" + name +
-                         "' (known: bo105_nonlinear, lynx_nonlinear, puma_nonlinear)");
-  }
-  return load_helisim_file(data_directory() + "/models/" + name + ".yaml");
+  const ModelSource source = load_builtin_source(name);
+  if (const auto* configuration = source.as<HelisimFile>()) return *configuration;
+  throw InputError(name, 0, "'" + name + "' is not a built-in nonlinear model");
 }
 
 }  // namespace tss::io

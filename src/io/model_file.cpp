@@ -73,20 +73,20 @@ model::Helicopter parse_model_document(const std::string& yaml_text,
     const std::string where = "flight_conditions[" + std::to_string(i + 1) + "]";
     if (!fc.IsMap()) r.fail(fc, where + ": expected a mapping");
     r.reject_unknown_keys(fc, {"speed_kt", "trim_controls_deg", "A", "B"}, where);
-    model::helisim::Table table;
+    model::padfield::Table table;
     const YAML::Node speed = r.require(fc, "speed_kt", where + ".speed_kt");
     table.speed_mps = core::knots_to_mps(r.number(speed, where + ".speed_kt"));
     if (table.speed_mps < 0.0) r.fail(speed, where + ".speed_kt: must not be negative");
     if (!heli.tables.empty() && !(table.speed_mps > heli.tables.back().speed_mps)) {
       r.fail(speed, where + ".speed_kt: speeds must increase from one condition to the next");
     }
-    table.A = r.matrix<model::helisim::TableA>(r.require(fc, "A", where + ".A"), where + ".A");
-    table.B = r.matrix<model::helisim::TableB>(r.require(fc, "B", where + ".B"), where + ".B");
+    table.A = r.matrix<model::padfield::TableA>(r.require(fc, "A", where + ".A"), where + ".A");
+    table.B = r.matrix<model::padfield::TableB>(r.require(fc, "B", where + ".B"), where + ".B");
     const core::Control trim_controls =
         native_controls_deg(r, r.require(fc, "trim_controls_deg", where + ".trim_controls_deg"),
                             where + ".trim_controls_deg");
     heli.tables.push_back(table);
-    heli.conditions.push_back(model::helisim::flight_condition_from_table(table, trim_controls));
+    heli.conditions.push_back(model::padfield::flight_condition_from_table(table, trim_controls));
   }
   return heli;
 }

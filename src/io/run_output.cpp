@@ -178,6 +178,8 @@ std::string report_json(const RunDescription& run) {
   j["saturated_control"] = r.failed_control >= 0
                                ? nlohmann::json(std::string(core::kControlNames[r.failed_control]))
                                : nlohmann::json(nullptr);
+  j["saturated_limit"] = r.failed_control >= 0 ? nlohmann::json(inverse::to_string(r.failed_limit))
+                                               : nlohmann::json(nullptr);
   j["failure_time_s"] =
       std::isnan(r.failure_time_s) ? nlohmann::json(nullptr) : nlohmann::json(r.failure_time_s);
   j["end_time_s"] = r.end_time_s;

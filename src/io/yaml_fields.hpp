@@ -7,17 +7,15 @@
 #include <cstdio>
 #include <initializer_list>
 #include <string>
+#include <vector>
 
+#include "tss/core/number_text.hpp"
 #include "tss/io/input_error.hpp"
 
 namespace tss::io::detail {
 
 // A number as a person would write it in the file (%g).
-inline std::string number_text(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
-}
+using core::number_text;
 
 // 1-based line of a node; 1 for a node the file does not have (callers with a key that may be
 // defaulted use FieldReader::fail_key, which points at the section instead).
@@ -80,6 +78,10 @@ struct FieldReader {
   }
 
   void reject_unknown_keys(const YAML::Node& map, std::initializer_list<const char*> allowed,
+                           const std::string& where) const {
+    reject_unknown_keys(map, std::vector<const char*>(allowed), where);
+  }
+  void reject_unknown_keys(const YAML::Node& map, const std::vector<const char*>& allowed,
                            const std::string& where) const {
     if (!map.IsMap()) fail(map, (where.empty() ? "the file" : where) + ": expected a mapping");
     for (const auto& kv : map) {

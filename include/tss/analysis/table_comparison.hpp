@@ -1,5 +1,5 @@
 #pragma once
-// Comparing a model's body-axis linearisation with a published Helisim table (Padfield's
+// Comparing a model's body-axis linearisation with one of Padfield's published tables (Padfield's
 // states u, w, q, theta, v, p, phi, r): the primary derivatives and the modes. The modes are
 // paired by the assignment of model to published eigenvalues with the least total distance
 // and named from the published eigenvector, so a model whose modes moved past each other
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "tss/model/body_axis_linearization.hpp"
-#include "tss/model/helisim_table.hpp"
+#include "tss/model/padfield_table.hpp"
 #include "tss/numerics/eigenvalues.hpp"
 
 namespace tss::analysis {
@@ -26,8 +26,8 @@ struct DerivativeCheck {
 
 // The derivatives that carry the helicopter's stability and control (issue 13's list).
 inline std::vector<DerivativeCheck> primary_derivatives(const model::BodyAxisLinearization& lin,
-                                                        const model::helisim::Table& table) {
-  using namespace model::helisim;
+                                                        const model::padfield::Table& table) {
+  using namespace model::padfield;
   struct Entry {
     const char* name;
     int row, column;
@@ -73,7 +73,7 @@ namespace detail {
 // 10 m/s against the angles (rad) and rates (rad/s) so that the dominant entry is physical.
 inline std::string mode_name(const std::complex<double>& s,
                              const Eigen::Matrix<std::complex<double>, 8, 1>& v) {
-  using namespace model::helisim;
+  using namespace model::padfield;
   std::array<double, 8> size{};
   for (int i = 0; i < 8; ++i) {
     const bool velocity = i == kTu || i == kTw || i == kTv;
@@ -93,8 +93,8 @@ inline std::string mode_name(const std::complex<double>& s,
 }  // namespace detail
 
 // Eigenvalues of both matrices, paired with the least total distance (8! assignments).
-inline std::vector<ModeCheck> compare_modes(const model::helisim::TableA& model_A,
-                                            const model::helisim::TableA& published_A) {
+inline std::vector<ModeCheck> compare_modes(const model::padfield::TableA& model_A,
+                                            const model::padfield::TableA& published_A) {
   const Eigen::VectorXcd mv = numerics::eigenvalues_of(model_A);
   const numerics::EigenDecomposition published_eig = numerics::eigen_decomposition(published_A);
   const Eigen::VectorXcd& pv = published_eig.values;

@@ -151,8 +151,8 @@ class FastProblem {
     box_settings.tolerance = options_.attitude_tolerance_rad;
     const core::Vector3<double> box_start = u.allFinite() ? u : fast_guess;
     // A held cyclic reaches the commanded attitude still turning: brake the turn in time
-    // (TssOptions::saturation_rate_time_s).
-    rate_time_s = options_.saturation_rate_time_s;
+    // (TssOptions::hold.fast_rate_time_s).
+    rate_time_s = options_.hold.fast_rate_time_s;
     const auto held =
         numerics::solve_box_gauss_newton<3, 3>(residual_of, box_start, lo, hi, box_settings);
     result.iterations += held.iterations;

@@ -66,9 +66,9 @@ class LoSolver {
     result.method =
         options_.delay_s > options_.step_s * (1.0 + 1e-9) ? Method::kLo : Method::kIntegration;
     result.controls_piecewise_constant = true;
-    if (std::string why; !options_.is_valid(&why)) {
+    if (const auto problem = options_.problem()) {  // a caller of this class, not solve()
       result.status = core::SolverStatus::kInvalidInput;
-      result.message = "invalid options: lo." + why;
+      result.message = "invalid options: lo." + problem->text();
       return result;
     }
     result.fast_step_s = options_.step_s;
@@ -188,6 +188,7 @@ class LoSolver {
           const LimitViolation v = step.violation.control >= 0
                                        ? step.violation
                                        : LimitViolation{c, LimitKind::kPosition, 0.0};
+          result.failed_limit = v.kind;
           result.message = limit_message(t, v, step.u(c), model_.limits());
         } else {
           result.message = "no convergence at t = " + std::to_string(t) + " s: output residual " +

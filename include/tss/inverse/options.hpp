@@ -2,9 +2,11 @@
 // Options of the inverse methods: plain structs with the paper's defaults and a validity
 // check that names the field and says what is wrong (the YAML layer only fills these).
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "tss/core/extra_condition.hpp"
+#include "tss/inverse/option_problem.hpp"
 #include "tss/inverse/saturation.hpp"
 #include "tss/numerics/newton.hpp"
 #include "tss/sim/forward_simulation.hpp"
@@ -32,10 +34,10 @@ struct TssOptions {
   // Feed the filter 2 zeta / omega_n ahead to cancel its lag. Off by default: on the Bo-105
   // (drift-corrected) it cuts the error of the slalom, side-step and 20 s turn 1.7-4 times
   // (not the hurdle-hop's), but it makes the Puma's slow loop ring until a control saturates
-  // (README, attitude-command filter).
+  // (docs, attitude-command filter).
   bool attitude_filter_lead = false;
   // Fast-problem output: attitude error + rate_time_s * Euler-rate error at the end of each
-  // delta_t. 0 is the paper's pure end-attitude condition (see README: it rings at delta_t).
+  // delta_t. 0 is the paper's pure end-attitude condition (see the docs: it rings at delta_t).
   double fast_rate_time_s = 0.1;
   double position_tolerance_m = 1e-6;  // slow problem: |R(t_i) - R_target| after NLopt
   // Slow problem: |beta - beta_spec| or |psi - psi_spec| accepted after NLopt (rad). Looser
@@ -62,30 +64,35 @@ struct TssOptions {
   bool reuse_fast_flight = true;
   // What a control at its position or rate limit does (inverse/saturation.hpp).
   SaturationMode saturation = SaturationMode::kStop;
-  // hold: the slow problem of an interval whose conditions cannot be met inside the limits
-  // minimises |R(t1) - R_target|^2 + (w * extra-condition error)^2, w in m per rad: 10 makes
-  // 1 deg of sideslip or heading weigh as 0.17 m of position.
-  double saturation_extra_weight_m_per_rad = 10.0;
-  // hold: how fast the slow problem may move the roll and pitch commands from the previous
-  // interval's (rad/s); a solution that moves them faster is held to it (heading too, in a
-  // held interval). 30 deg/s: above the 19 deg/s the shipped slalom asks for (so no shipped
-  // result changes), inside what full cyclic gives (faster lets the hold chase its target with
-  // attitudes the fast problem cannot follow: README, actuator limits).
-  double saturation_attitude_rate_rad_s = 30.0 * M_PI / 180.0;
-  // hold: the fast problem's rate time (as fast_rate_time_s) in a sub-interval whose exact
-  // solution leaves the box of its controls, s. A rate-held cyclic reaches the commanded
-  // attitude still turning, and the nearly end-attitude condition (0.1 s) then overshoots and
-  // chases it; weighing the rate error more brakes the turn in time.
-  double saturation_rate_time_s = 0.7;
-  // hold: the held slow problem judges a slow control by the error it leaves this long after
-  // the start of its interval (its acceleration held), against the drift-corrected path then,
-  // s; up to slow_step_s: at the end of the interval. At the interval's end the greedy choice
-  // after a held collective tilts at the attitude-rate bound toward an acceleration of several
-  // g and cannot unwind in time: the slow loop swings the pitch command between its +-80 deg
-  // bounds. Both defaults are the middle of the region where the hurdle-hop family of
-  // examples/saturation/recovery.py comes back on all four helicopters (README, actuator
-  // limits: the table, and how it falls off around them).
-  double saturation_horizon_s = 1.5;
+  // The settings that matter only with saturation = kHold (solver.saturation_* in a file).
+  struct HoldOptions {
+    // The slow problem of an interval whose conditions cannot be met inside the limits
+    // minimises |R(t1) - R_target|^2 + (w * extra-condition error)^2, w in m per rad: 10 makes
+    // 1 deg of sideslip or heading weigh as 0.17 m of position.
+    double extra_weight_m_per_rad = 10.0;
+    // How fast the slow problem may move the roll and pitch commands from the previous
+    // interval's (rad/s); a solution that moves them faster is held to it (heading too, in a
+    // held interval). 30 deg/s: above the 19 deg/s the shipped slalom asks for (so no shipped
+    // result changes), inside what full cyclic gives (faster lets the hold chase its target with
+    // attitudes the fast problem cannot follow: docs, actuator limits).
+    double attitude_rate_rad_s = 30.0 * M_PI / 180.0;
+    // The fast problem's rate time (as fast_rate_time_s) in a sub-interval whose exact
+    // solution leaves the box of its controls, s. A rate-held cyclic reaches the commanded
+    // attitude still turning, and the nearly end-attitude condition (0.1 s) then overshoots and
+    // chases it; weighing the rate error more brakes the turn in time.
+    double fast_rate_time_s = 0.7;
+    // The held slow problem judges a slow control by the error it leaves this long after
+    // the start of its interval (its acceleration held), against the drift-corrected path then,
+    // s; up to slow_step_s: at the end of the interval. At the interval's end the greedy choice
+    // after a held collective tilts at the attitude-rate bound toward an acceleration of several
+    // g and cannot unwind in time: the slow loop swings the pitch command between its +-80 deg
+    // bounds. Both defaults are the middle of the region where the hurdle-hop family of
+    // examples/saturation/recovery.py comes back on all four helicopters (docs, actuator
+    // limits: the table, and how it falls off around them).
+    double horizon_s = 1.5;
+
+    std::optional<OptionProblem> problem() const;
+  } hold;
 
   double fast_step_s() const { return slow_step_s / fast_intervals; }
   // Whether the verifying flight is the fast problem's (see reuse_fast_flight).
@@ -103,47 +110,14 @@ struct TssOptions {
     return std::abs(ratio - std::round(ratio)) <= 1e-9 && ratio >= 1.0 - 1e-9 && ratio <= 1e6;
   }
 
-  // Field names in the messages are this struct's.
-  bool is_valid(std::string* why) const {
-    auto fail = [&](const std::string& m) {
-      if (why) *why = m;
-      return false;
-    };
-    auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
-    if (!positive(slow_step_s)) return fail("slow_step_s must be positive and finite");
-    if (fast_intervals < 1) return fail("fast_intervals must be a positive integer");
-    if (!positive(integration_step_s))
-      return fail("integration_step_s must be positive and finite");
-    if (!integration_step_divides_fast_step())
-      return fail(
-          "integration_step_s must divide slow_step_s / fast_intervals (at most 10^6 steps)");
-    if (!positive(drift_bandwidth_rad_s))
-      return fail("drift_bandwidth_rad_s must be positive and finite");
-    if (!positive(attitude_filter_frequency_rad_s))
-      return fail("attitude_filter_frequency_rad_s must be positive and finite");
-    if (!positive(attitude_filter_damping))
-      return fail("attitude_filter_damping must be positive and finite");
-    if (!(fast_rate_time_s >= 0.0) || !std::isfinite(fast_rate_time_s))
-      return fail("fast_rate_time_s must be finite and not negative");
-    if (!positive(position_tolerance_m)) return fail("position_tolerance_m must be positive");
-    if (!positive(extra_condition_tolerance_rad))
-      return fail("extra_condition_tolerance_rad must be positive");
-    if (!positive(attitude_tolerance_rad)) return fail("attitude_tolerance_rad must be positive");
-    if (!(max_tilt_rad > 0.0 && max_tilt_rad < 0.5 * M_PI))
-      return fail("max_tilt_rad must lie in (0, pi/2)");
-    if (!positive(max_heading_change_rad)) return fail("max_heading_change_rad must be positive");
-    if (max_slow_iterations < 1) return fail("max_slow_iterations must be at least 1");
-    if (max_newton_iterations < 1) return fail("max_newton_iterations must be at least 1");
-    if (!positive(saturation_extra_weight_m_per_rad))
-      return fail("saturation_extra_weight_m_per_rad must be positive and finite");
-    if (!positive(saturation_attitude_rate_rad_s))
-      return fail("saturation_attitude_rate_rad_s must be positive and finite");
-    if (!(saturation_rate_time_s >= 0.0) || !std::isfinite(saturation_rate_time_s))
-      return fail("saturation_rate_time_s must be finite and not negative");
-    if (!(saturation_horizon_s >= 0.0) || !std::isfinite(saturation_horizon_s))
-      return fail("saturation_horizon_s must be finite and not negative");
-    return true;
-  }
+  // At most this many fast intervals per slow interval: beyond it the fast problem's steps are
+  // shorter than any actuator responds to, and the run would not finish.
+  static constexpr int kMaxFastIntervals = 1000;
+
+  // The one validity check: the first field that is wrong (its name in this struct, `hold.`
+  // for the hold settings) and why, or nothing.
+  std::optional<OptionProblem> problem() const;
+  bool is_valid(std::string* why) const { return detail::valid(problem(), why); }
 };
 
 // The single-timescale baselines (inverse/lo_solver.hpp).
@@ -163,28 +137,83 @@ struct LoOptions {
   sim::Integrator verification_integrator = sim::Integrator::kRk4;
   SaturationMode saturation = SaturationMode::kStop;  // as TssOptions::saturation
 
-  // Field names in the messages are this struct's.
-  bool is_valid(std::string* why) const {
-    auto fail = [&](const std::string& m) {
-      if (why) *why = m;
-      return false;
-    };
-    auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
-    if (!positive(step_s)) return fail("step_s must be positive and finite");
-    if (!positive(integration_step_s))
-      return fail("integration_step_s must be positive and finite");
-    const double steps = step_s / integration_step_s, look = delay_s / integration_step_s;
-    if (std::abs(steps - std::round(steps)) > 1e-9 || steps > 1e6)
-      return fail("integration_step_s must divide step_s");
-    if (!positive(delay_s) || !(delay_s >= step_s - 1e-12) ||
-        std::abs(look - std::round(look)) > 1e-9 || look > 1e6)
-      return fail("delay_s must be a multiple of integration_step_s, at least step_s");
-    if (!positive(position_tolerance_m)) return fail("position_tolerance_m must be positive");
-    if (max_newton_iterations < 1) return fail("max_newton_iterations must be at least 1");
-    if (jacobian_update == numerics::JacobianUpdate::kFixed)
-      return fail("jacobian_update must be carried or fresh");
-    return true;
-  }
+  // The one validity check, as TssOptions::problem.
+  std::optional<OptionProblem> problem() const;
+  bool is_valid(std::string* why) const { return detail::valid(problem(), why); }
 };
+
+// ---- The checks. Messages say what is wrong and give the value, so that every layer (a C++
+// caller, a maneuver file, a command-line override) reports the same words after its own name
+// for the field.
+
+inline std::optional<OptionProblem> TssOptions::HoldOptions::problem() const {
+  using detail::non_negative, detail::positive;
+  if (auto p = positive("extra_weight_m_per_rad", extra_weight_m_per_rad)) return p;
+  if (auto p = positive("attitude_rate_rad_s", attitude_rate_rad_s)) return p;
+  if (auto p = non_negative("fast_rate_time_s", fast_rate_time_s)) return p;
+  if (auto p = non_negative("horizon_s", horizon_s)) return p;
+  return std::nullopt;
+}
+
+inline std::optional<OptionProblem> TssOptions::problem() const {
+  using detail::non_negative, detail::positive, detail::text;
+  if (auto p = positive("slow_step_s", slow_step_s)) return p;
+  if (fast_intervals < 1 || fast_intervals > kMaxFastIntervals) {
+    return OptionProblem{"fast_intervals", "must be a positive integer of at most " +
+                                               std::to_string(kMaxFastIntervals) + ", got " +
+                                               std::to_string(fast_intervals)};
+  }
+  if (auto p = positive("integration_step_s", integration_step_s)) return p;
+  if (!integration_step_divides_fast_step()) {
+    return OptionProblem{"integration_step_s",
+                         text(integration_step_s) +
+                             " s must divide delta_t = slow_step / fast_intervals = " +
+                             text(fast_step_s()) + " s (at most 10^6 steps)"};
+  }
+  if (auto p = positive("drift_bandwidth_rad_s", drift_bandwidth_rad_s)) return p;
+  if (auto p = positive("attitude_filter_frequency_rad_s", attitude_filter_frequency_rad_s))
+    return p;
+  if (auto p = positive("attitude_filter_damping", attitude_filter_damping)) return p;
+  if (auto p = non_negative("fast_rate_time_s", fast_rate_time_s)) return p;
+  if (auto p = positive("position_tolerance_m", position_tolerance_m)) return p;
+  if (auto p = positive("extra_condition_tolerance_rad", extra_condition_tolerance_rad)) return p;
+  if (auto p = positive("attitude_tolerance_rad", attitude_tolerance_rad)) return p;
+  if (!(max_tilt_rad > 0.0 && max_tilt_rad < 0.5 * M_PI))
+    return OptionProblem{"max_tilt_rad", "must lie in (0, pi/2), got " + text(max_tilt_rad)};
+  if (auto p = positive("max_heading_change_rad", max_heading_change_rad)) return p;
+  if (max_slow_iterations < 1) return OptionProblem{"max_slow_iterations", "must be at least 1"};
+  if (max_newton_iterations < 1)
+    return OptionProblem{"max_newton_iterations", "must be at least 1"};
+  if (jacobian_update == numerics::JacobianUpdate::kFixed)
+    return OptionProblem{"jacobian_update", "must be carried or fresh"};
+  if (auto p = hold.problem()) return OptionProblem{"hold." + p->field, p->message};
+  return std::nullopt;
+}
+
+inline std::optional<OptionProblem> LoOptions::problem() const {
+  using detail::positive, detail::text;
+  if (auto p = positive("step_s", step_s)) return p;
+  if (auto p = positive("integration_step_s", integration_step_s)) return p;
+  const double steps = step_s / integration_step_s, look = delay_s / integration_step_s;
+  if (std::abs(steps - std::round(steps)) > 1e-9 || steps > 1e6) {
+    return OptionProblem{
+        "integration_step_s",
+        text(integration_step_s) + " s must divide step_s = " + text(step_s) + " s"};
+  }
+  if (!(delay_s > 0.0) || !std::isfinite(delay_s) || !(delay_s >= step_s - 1e-12) ||
+      std::abs(look - std::round(look)) > 1e-9 || look > 1e6) {
+    return OptionProblem{"delay_s", text(delay_s) +
+                                        " s must be a multiple of the integration "
+                                        "step " +
+                                        text(integration_step_s) +
+                                        " s and at least delta_t = " + text(step_s) + " s"};
+  }
+  if (auto p = positive("position_tolerance_m", position_tolerance_m)) return p;
+  if (max_newton_iterations < 1)
+    return OptionProblem{"max_newton_iterations", "must be at least 1"};
+  if (jacobian_update == numerics::JacobianUpdate::kFixed)
+    return OptionProblem{"jacobian_update", "must be carried or fresh"};
+  return std::nullopt;
+}
 
 }  // namespace tss::inverse

@@ -31,8 +31,8 @@ class QuasiSteadyBalance {
   static constexpr double kTolerance = 1e-13;
   // Chord steps: the linear-aero model needs one (eq. 20 is exact for it); a nonlinear model
   // converges linearly, by about two orders of magnitude per step at the Bo-105's slow
-  // intervals, so that 12 reach kTolerance far from the chord's trim (tests/
-  // test_helisim_inverse.cpp, NonlinearSlowProblem).
+  // intervals, so that 12 reach kTolerance far from the chord's trim (the nonlinear
+  // model's test NonlinearSlowProblem).
   static constexpr int kMaxSteps = 12;
 
   // jacobian_update: kFresh differences the Jacobian at every Newton iterate (the textbook

@@ -86,7 +86,8 @@ struct InverseResult {
   core::SolverStatus status = core::SolverStatus::kConverged;
   std::string message;
   double failure_time_s = std::numeric_limits<double>::quiet_NaN();
-  int failed_control = -1;  // role index of a saturated control, or -1
+  int failed_control = -1;                        // role index of a saturated control, or -1
+  LimitKind failed_limit = LimitKind::kPosition;  // which of its limits, with failed_control
   // solver.saturation and, in hold mode, every span a control was held at a limit.
   SaturationMode saturation_mode = SaturationMode::kStop;
   std::vector<SaturationInterval> saturations;

@@ -37,7 +37,7 @@ namespace tss::inverse {
 struct SlowTarget {
   core::Vector3<double> position_I = core::Vector3<double>::Zero();  // R(t1): the condition
   core::Vector3<double> velocity_I = core::Vector3<double>::Zero();  // V(t1)
-  // The path at t0 + saturation_horizon_s (TssOptions), position and velocity.
+  // The path at t0 + hold.horizon_s (TssOptions), position and velocity.
   core::Vector3<double> horizon_position_I = core::Vector3<double>::Zero();
   core::Vector3<double> horizon_velocity_I = core::Vector3<double>::Zero();
 };
@@ -128,11 +128,11 @@ class SlowProblem : private numerics::SlsqpProblem {
       }
     }
     if (options_.saturation == SaturationMode::kStop) return sol;
-    // hold: an exact solution that tilts faster than saturation_attitude_rate_rad_s is held to
+    // hold: an exact solution that tilts faster than hold.attitude_rate_rad_s is held to
     // it too. The drift correction after a saturation asks for large corrections, and the
     // square problem meets them with attitude jumps (34 deg of pitch in one interval on the
     // hurdle-hop below the collective) that rate-limited cyclic cannot follow.
-    const double turn = options_.saturation_attitude_rate_rad_s * options_.slow_step_s;
+    const double turn = options_.hold.attitude_rate_rad_s * options_.slow_step_s;
     const bool tilts_too_fast = std::abs(sol.z(1) - z_guess(1)) > turn + kAttitudeRateSlack ||
                                 std::abs(sol.z(2) - z_guess(2)) > turn + kAttitudeRateSlack;
     if (sol.status == core::SolverStatus::kConverged && !tilts_too_fast) return sol;
@@ -349,9 +349,9 @@ class SlowProblem : private numerics::SlsqpProblem {
     core::Control previous = core::Control::Zero();
     previous(core::kDeltaC) = z_guess(0);
     const ControlBox box = step_box(lim, previous, options_.slow_step_s);
-    // The attitude moves at most saturation_attitude_rate_rad_s from the previous interval's:
+    // The attitude moves at most hold.attitude_rate_rad_s from the previous interval's:
     // a held interval cannot chase its target with attitudes the fast problem cannot reach.
-    const double turn = options_.saturation_attitude_rate_rad_s * options_.slow_step_s;
+    const double turn = options_.hold.attitude_rate_rad_s * options_.slow_step_s;
     const double lower[4] = {box.lo(core::kDeltaC), std::max(-tilt, z_guess(1) - turn),
                              std::max(-tilt, z_guess(2) - turn),
                              z_guess(3) - std::min(heading, turn)};
@@ -434,7 +434,7 @@ class SlowProblem : private numerics::SlsqpProblem {
   }
 
   // The weighted error of one held interval, rho = (R(t_H) - R_target(t_H), tau (V(t_H) -
-  // V_target(t_H)), w (extra-condition error)) at t_H = t0 + saturation_horizon_s (the slow
+  // V_target(t_H)), w (extra-condition error)) at t_H = t0 + hold.horizon_s (the slow
   // control's acceleration held; looking past the interval keeps the hold from tilting toward
   // accelerations it cannot unwind in time), tau = 1 / drift_bandwidth (the velocity error
   // counts as the position error it makes one time constant later; without it the greedy
@@ -509,12 +509,12 @@ class SlowProblem : private numerics::SlsqpProblem {
     }
   };
 
-  // rho of HoldProblem at the conditions c (m): at t0 + saturation_horizon_s with the slow
+  // rho of HoldProblem at the conditions c (m): at t0 + hold.horizon_s with the slow
   // control's acceleration at t0 held, or at t1 for a horizon up to Delta_t.
   Eigen::Matrix<double, 7, 1> held_error(const Conditions& c) const {
     Eigen::Matrix<double, 7, 1> rho;
     const double tau = 1.0 / options_.drift_bandwidth_rad_s;
-    const double H = options_.saturation_horizon_s;
+    const double H = options_.hold.horizon_s;
     if (H > options_.slow_step_s) {
       const trajectory::TrajectoryPoint& p = c.prediction.start_point;
       rho.head<3>() =
@@ -524,7 +524,7 @@ class SlowProblem : private numerics::SlsqpProblem {
       rho.head<3>() = c.position_error;
       rho.segment<3>(3) = tau * (c.prediction.end_velocity - target_.velocity_I);
     }
-    rho(6) = options_.saturation_extra_weight_m_per_rad * c.extra;
+    rho(6) = options_.hold.extra_weight_m_per_rad * c.extra;
     return rho;
   }
 

@@ -39,10 +39,18 @@ inline InverseResult failed_run(const SolveOptions& options, core::SolverStatus 
 
 inline bool valid_inputs(const trajectory::DesiredTrajectory& desired, const Constraint& constraint,
                          const SolveOptions& options, std::string& why) {
-  if (!options.is_valid(&why)) return false;
   const double T = desired.duration_s();
   if (!(T > 0.0) || !std::isfinite(T)) {
     why = "desired trajectory: duration must be positive and finite, got " + std::to_string(T);
+    return false;
+  }
+  if (T > SolveOptions::kMaxDurationS) {
+    why = "desired trajectory: " + core::number_text(T) +
+          " s is longer than the 3600 s (one hour) a maneuver may last";
+    return false;
+  }
+  if (const auto p = options.problem(T)) {
+    why = p->text();
     return false;
   }
   if (!std::isfinite(constraint.value_rad)) {

@@ -2,6 +2,7 @@
 // Everything inverse::solve needs to know besides the model, the trajectory and the extra
 // condition: the method and all its settings, in one plain struct with a validity check.
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "tss/inverse/options.hpp"
@@ -35,32 +36,41 @@ struct SolveOptions {
     return lo;
   }
 
-  // Field names in the messages are this struct's (tss.fast_intervals, lo_delay_s, ...).
-  bool is_valid(std::string* why) const {
-    std::string inner;
-    if (!tss.is_valid(&inner)) {
-      if (why) *why = "tss." + inner;
-      return false;
-    }
-    if (tss.jacobian_update == numerics::JacobianUpdate::kFixed) {
-      if (why) *why = "tss.jacobian_update must be carried or fresh";
-      return false;
-    }
+  // Longer maneuvers are refused rather than left to run for hours or exhaust memory: at most
+  // an hour of flight, and at most this many RK4 steps over it.
+  static constexpr double kMaxDurationS = 3600.0;
+  static constexpr double kMaxIntegrationSteps = 1e6;
+
+  // The one validity check (solve calls it once): the first field that is wrong, as a path in
+  // this struct (tss.fast_intervals, lo_delay_s, ...), and why; with the maneuver's duration,
+  // also the rules that depend on it (duration_s = NaN: without them).
+  std::optional<OptionProblem> problem(double duration_s = std::nan("")) const {
+    if (auto p = tss.problem()) return OptionProblem{"tss." + p->field, p->message};
     if (method == Method::kLo) {
-      if (!(lo_delay_s > 0.0) || !std::isfinite(lo_delay_s)) {
-        if (why) *why = "lo_delay_s must be positive and finite";
-        return false;
-      }
-      if (!lo().is_valid(&inner)) {
-        if (why) *why = inner.rfind("delay_s", 0) == 0 ? "lo_" + inner : "lo: " + inner;
-        return false;
+      if (auto p = lo().problem()) return OptionProblem{solve_field_of_lo(p->field), p->message};
+    }
+    if (method != Method::kTss && lo_max_newton_iterations < 1)
+      return OptionProblem{"lo_max_newton_iterations", "must be at least 1"};
+    if (std::isfinite(duration_s)) {
+      const double steps = duration_s / tss.integration_step_s;
+      if (steps > kMaxIntegrationSteps) {
+        return OptionProblem{"tss.integration_step_s",
+                             detail::text(tss.integration_step_s) + " s makes " +
+                                 detail::text(steps) +
+                                 " RK4 steps over the maneuver (at most 10^6)"};
       }
     }
-    if (method != Method::kTss && lo_max_newton_iterations < 1) {
-      if (why) *why = "lo_max_newton_iterations must be at least 1";
-      return false;
-    }
-    return true;
+    return std::nullopt;
+  }
+  bool is_valid(std::string* why) const { return detail::valid(problem(), why); }
+
+ private:
+  // LoOptions' fields are derived from these (lo()): a problem in one is a problem here.
+  static std::string solve_field_of_lo(const std::string& lo_field) {
+    if (lo_field == "delay_s") return "lo_delay_s";
+    if (lo_field == "max_newton_iterations") return "lo_max_newton_iterations";
+    if (lo_field == "step_s") return "tss.slow_step_s";
+    return "tss." + lo_field;  // integration_step_s, position_tolerance_m, jacobian_update
   }
 };
 

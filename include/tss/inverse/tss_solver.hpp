@@ -56,9 +56,9 @@ class TssSolver {
     InverseResult result;
     result.method = Method::kTss;
     result.drift_correction = options_.drift_correction;
-    if (std::string why; !options_.is_valid(&why)) {
+    if (const auto problem = options_.problem()) {  // a caller of this class, not solve()
       result.status = core::SolverStatus::kInvalidInput;
-      result.message = "invalid options: tss." + why;
+      result.message = "invalid options: tss." + problem->text();
       return result;
     }
     result.fast_step_s = options_.fast_step_s();
@@ -100,7 +100,7 @@ class TssSolver {
   using Dynamics = sim::CountedDynamics<Model>;
 
   // Where the interval from t0 should take the slow states that start at `start`: the desired
-  // path at t1 (and at t0 + saturation_horizon_s, the hold's objective), plus what is left of
+  // path at t1 (and at t0 + hold.horizon_s, the hold's objective), plus what is left of
   // the error at t0 after a critically damped decay (none when the start is on the path).
   SlowTarget slow_target(double t0, const SlowStart& start) const {
     const auto des0 = desired_.at(t0);
@@ -113,7 +113,7 @@ class TssSolver {
     target.position_I = des1.position + detail::critically_damped(e0, e_dot0, w, dt);
     target.velocity_I = des1.velocity + detail::critically_damped_rate(e0, e_dot0, w, dt);
     // Past the end of the maneuver the path goes on at its final velocity.
-    const double h = options_.saturation_horizon_s;
+    const double h = options_.hold.horizon_s;
     const double t_h = std::min(t0 + h, desired_.duration_s());
     const auto des_h = desired_.at(t_h);
     target.horizon_position_I = des_h.position + (t0 + h - t_h) * des_h.velocity +
@@ -277,6 +277,7 @@ class TssSolver {
           result.failed_control = role;
           LimitViolation v = fr.violation;
           if (v.control < 0) v = {role, LimitKind::kPosition, 0.0};  // Newton's last iterate
+          result.failed_limit = v.kind;
           result.message = limit_message(tk, v, fr.fast_controls(idx), model_.limits());
         } else {
           result.message = "fast problem did not converge at t = " + std::to_string(tk) +
@@ -363,6 +364,7 @@ class TssSolver {
       const LimitViolation v = sol.violation.control >= 0
                                    ? sol.violation
                                    : LimitViolation{role, LimitKind::kPosition, 0.0};
+      result.failed_limit = v.kind;
       result.message = limit_message(t0, v, value, model_.limits()) +
                        " (slow problem: the trajectory is not flyable within the control limits)";
     } else {

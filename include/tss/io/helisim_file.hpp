@@ -4,7 +4,7 @@
 // field of the first problem.
 #include <string>
 
-#include "tss/model/helisim/configuration.hpp"
+#include "tss/models/helisim/configuration.hpp"
 
 namespace tss::io {
 

@@ -7,9 +7,7 @@
 #include <vector>
 
 #include "tss/inverse/solve_options.hpp"
-#include "tss/io/any_model.hpp"
-#include "tss/model/helicopter.hpp"
-#include "tss/model/linear_aero_model.hpp"
+#include "tss/io/model_registry.hpp"
 #include "tss/trajectory/desired_trajectory.hpp"
 
 namespace tss::io {
@@ -18,12 +16,10 @@ using inverse::Method;
 
 struct Maneuver {
   std::string file;
-  std::string name;                      // `name`, else the file's stem
-  std::string stem;                      // file name without directory and extension
-  model::Helicopter helicopter;          // the linear model's tables (when not nonlinear)
-  std::optional<HelisimFile> nonlinear;  // a nonlinear model (model.builtin *_nonlinear, or
-                                         // model.file with `model: helisim`)
-  double trim_speed_mps = -1.0;          // < 0: the trajectory's initial speed
+  std::string name;              // `name`, else the file's stem
+  std::string stem;              // file name without directory and extension
+  ModelSource model;             // model.builtin or model.file, any plug-in's kind
+  double trim_speed_mps = -1.0;  // < 0: the trajectory's initial speed
   model::ConditionSelection selection = model::ConditionSelection::kNearest;
   trajectory::DesiredTrajectoryPtr trajectory;
   inverse::Constraint constraint;
@@ -35,10 +31,8 @@ struct Maneuver {
   double aerodynamics_speed_mps() const;
 };
 
-// The linear-aero model the maneuver names, about its trim speed (checked when the file was
-// read, so this does not fail for a maneuver from load_maneuver_file). Linear models only.
-model::LinearAeroModel make_model(const Maneuver& m);
-// The model the maneuver names, linear or nonlinear.
+// The model the maneuver names, about its trim speed (checked when the file was read, so this
+// does not fail for a maneuver from load_maneuver_file).
 AnyModel make_any_model(const Maneuver& m);
 
 Maneuver load_maneuver_file(const std::string& path);
@@ -58,6 +52,9 @@ std::string override_text(const Override& o);  // "override KEY=VALUE", as error
 // whose message starts with override_text(o).
 Maneuver parse_maneuver(const std::string& yaml_text, const std::string& file_label,
                         const std::string& base_directory, const std::vector<Override>& overrides);
+
+// The file with overrides (the command's flags, Python's keyword overrides).
+Maneuver load_maneuver_file(const std::string& path, const std::vector<Override>& overrides);
 
 using inverse::to_string;
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "tss/io/helisim_file.hpp"
-#include "tss/model/helicopter.hpp"
+#include "tss/models/linear_aero/helicopter.hpp"
 
 namespace tss::io {
 
@@ -15,12 +15,8 @@ model::Helicopter parse_model(const std::string& yaml_text, const std::string& f
 // True when the file is a model file (it has flight_conditions), not a maneuver.
 bool is_model_file(const std::string& path);
 
-// Shipped models by name: the linear tables "bo105", "lynx", "puma" and the nonlinear
-// configurations "bo105_nonlinear", "lynx_nonlinear", "puma_nonlinear".
-std::vector<std::string> builtin_model_names();
-bool is_nonlinear_builtin(const std::string& name);
-std::string builtin_model_list();                               // "bo105, lynx, ..." for messages
-model::Helicopter load_builtin_model(const std::string& name);  // linear only
+// Shipped models by kind (the names are the registry's, model_registry.hpp).
+model::Helicopter load_builtin_model(const std::string& name);  // linear tables only
 HelisimFile load_builtin_helisim(const std::string& name);      // nonlinear only
 // Directory holding models/ and maneuvers/: the one set by set_data_directory, else
 // $TSS_DATA_DIR, else share/tss_inverse beside the running executable's directory (an

@@ -4,18 +4,18 @@
 // model through the exact kinematics v_B_dot = R_IB^T V_I_dot - omega x v_B, so comparing
 // it with a published table tests the whole nonlinear model, not a re-statement of it.
 #include "tss/core/rotation.hpp"
-#include "tss/model/helisim_table.hpp"
+#include "tss/model/padfield_table.hpp"
 #include "tss/model/rigid_body.hpp"
 
 namespace tss::model {
 
-using BodyState8 = Eigen::Matrix<double, helisim::kTableSize, 1>;
+using BodyState8 = Eigen::Matrix<double, padfield::kTableSize, 1>;
 
 // Body-axis derivative of the 8 Padfield states at heading psi (the heading is ignorable).
 template <typename Model>
 BodyState8 body_axis_derivative(const Model& model, const BodyState8& y, double psi_rad,
                                 const core::Control& u) {
-  using namespace helisim;
+  using namespace padfield;
   core::Vector3<double> v_B(y(kTu), y(kTv), y(kTw));
   core::Vector3<double> omega_B(y(kTp), y(kTq), y(kTr));
   const core::Matrix3<double> R_IB = core::dcm_IB(y(kTphi), y(kTtheta), psi_rad);
@@ -41,14 +41,14 @@ BodyState8 body_axis_derivative(const Model& model, const BodyState8& y, double 
 }
 
 struct BodyAxisLinearization {
-  helisim::TableA A;
-  helisim::TableB B;  // native control order (theta_0, theta_1s, theta_1c, theta_0tr)
+  padfield::TableA A;
+  padfield::TableB B;  // native control order (theta_0, theta_1s, theta_1c, theta_0tr)
 };
 
 template <typename Model>
 BodyAxisLinearization linearize_body_axes(const Model& model, const core::State& trim_state,
                                           const core::Control& trim_control, double h = 1e-6) {
-  using namespace helisim;
+  using namespace padfield;
   const core::Vector3<double> v_B = velocity_B(trim_state);
   BodyState8 y0;
   y0 << v_B(0), v_B(2), trim_state(core::kQ), trim_state(core::kTheta), v_B(1),

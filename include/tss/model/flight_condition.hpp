@@ -65,4 +65,11 @@ inline FlightCondition interpolate(const FlightCondition& a, const FlightConditi
   return c;
 }
 
+// How a model tabulated at flight conditions is taken about a requested speed (a model that
+// holds at every speed ignores it).
+enum class ConditionSelection {
+  kNearest,      // the tabulated speed nearest to the requested one (default)
+  kInterpolate,  // linear interpolation of derivatives and trim between tabulated speeds
+};
+
 }  // namespace tss::model

@@ -9,9 +9,9 @@
 
 #include "tss/model/control_limits.hpp"
 #include "tss/model/flight_condition.hpp"
-#include "tss/model/helisim_table.hpp"
-#include "tss/model/linear_aero_model.hpp"
 #include "tss/model/mass_properties.hpp"
+#include "tss/model/padfield_table.hpp"
+#include "tss/models/linear_aero/linear_aero_model.hpp"
 
 namespace tss::model {
 
@@ -21,13 +21,8 @@ struct Helicopter {
   double gravity_mps2 = 9.81;
   MassProperties mass;
   ControlLimits limits;
-  std::vector<helisim::Table> tables;       // sorted by speed
+  std::vector<padfield::Table> tables;      // sorted by speed
   std::vector<FlightCondition> conditions;  // one per table, same order
-};
-
-enum class ConditionSelection {
-  kNearest,      // the tabulated speed nearest to the requested one (default)
-  kInterpolate,  // linear interpolation of derivatives and trim between tabulated speeds
 };
 
 // Flight condition about which to linearise the aerodynamics for a requested speed.

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "tss/model/helisim/configuration.hpp"
+#include "tss/models/helisim/configuration.hpp"
 
 namespace tss::model::helisim {
 

@@ -10,12 +10,12 @@
 #include <utility>
 
 #include "tss/core/rotation.hpp"
-#include "tss/model/helisim/airframe.hpp"
-#include "tss/model/helisim/blade_element_rotor.hpp"
-#include "tss/model/helisim/configuration.hpp"
-#include "tss/model/helisim/tail_rotor.hpp"
 #include "tss/model/rigid_body.hpp"
 #include "tss/model/trim_guess.hpp"
+#include "tss/models/helisim/airframe.hpp"
+#include "tss/models/helisim/blade_element_rotor.hpp"
+#include "tss/models/helisim/configuration.hpp"
+#include "tss/models/helisim/tail_rotor.hpp"
 
 namespace tss::model::helisim {
 

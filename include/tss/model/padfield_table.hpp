@@ -1,6 +1,6 @@
 #pragma once
-// Padfield's Helisim linearisation tables (Helicopter Flight Dynamics, App. 4B.3) and their
-// conversion to the aerodynamic derivatives of LinearAeroModel.
+// Padfield's published linearisation tables of his Helisim model (Helicopter Flight Dynamics, App.
+// 4B.3) and their conversion to the aerodynamic derivatives of LinearAeroModel.
 //
 // The published A matrices are full small-perturbation system matrices: the force rows hold
 // the trim kinematic and gravity terms as well as the aerodynamics. We recover the trim
@@ -11,7 +11,7 @@
 
 #include "tss/model/flight_condition.hpp"
 
-namespace tss::model::helisim {
+namespace tss::model::padfield {
 
 // Padfield's orderings.
 enum TableState : int { kTu = 0, kTw, kTq, kTtheta, kTv, kTp, kTphi, kTr, kTableSize };
@@ -90,4 +90,4 @@ inline FlightCondition flight_condition_from_table(const Table& t,
   return fc;
 }
 
-}  // namespace tss::model::helisim
+}  // namespace tss::model::padfield

@@ -7,8 +7,8 @@
 // pitching moment) are neglected.
 #include <cmath>
 
-#include "tss/model/helisim/configuration.hpp"
-#include "tss/model/helisim/momentum_inflow.hpp"
+#include "tss/models/helisim/configuration.hpp"
+#include "tss/models/helisim/momentum_inflow.hpp"
 
 namespace tss::model::helisim {
 

@@ -20,8 +20,8 @@
 #include <cmath>
 
 #include "tss/core/state.hpp"
-#include "tss/model/helisim/configuration.hpp"
-#include "tss/model/helisim/momentum_inflow.hpp"
+#include "tss/models/helisim/configuration.hpp"
+#include "tss/models/helisim/momentum_inflow.hpp"
 
 namespace tss::model::helisim {
 

@@ -1,11 +1,8 @@
 #pragma once
-// Trim, linearisation, the trim analysis and the constant-control simulation of the shipped
-// models, compiled once into tss_inverse::core (with the solvers, src/inverse/
-// instantiations*.cpp): a translation unit that trims or analyses one of them includes this
-// and does not compile them again. Any other model is compiled where it is used.
+// The macro that compiles (or declares compiled, with `extern`) trim, linearisation, the trim
+// analysis and the constant-control simulation for one model type; used beside each model as
+// TSS_SOLVERS_FOR_MODEL is (include/tss/models/*/compiled.hpp). Nothing here names a model.
 #include "tss/analysis/linear_analysis.hpp"
-#include "tss/model/helisim/helisim_model.hpp"
-#include "tss/model/linear_aero_model.hpp"
 #include "tss/model/linearize.hpp"
 #include "tss/model/trim.hpp"
 #include "tss/sim/forward_simulation.hpp"
@@ -24,11 +21,3 @@
   EXTERN template tss::sim::Trajectory tss::sim::simulate(                                       \
       const MODEL&, const tss::model::StateOf<MODEL>&, const tss::sim::ConstantControl&, double, \
       double, const tss::sim::SimulationOptions&);
-
-#ifndef TSS_NO_EXTERN_TEMPLATES
-TSS_ANALYSIS_FOR_MODEL(extern, tss::model::LinearAeroModel)
-TSS_ANALYSIS_FOR_MODEL(
-    extern, tss::model::helisim::HelisimModel<tss::model::helisim::InflowKind::kQuasiStatic>)
-TSS_ANALYSIS_FOR_MODEL(extern,
-                       tss::model::helisim::HelisimModel<tss::model::helisim::InflowKind::kDynamic>)
-#endif

@@ -1,0 +1,69 @@
+#pragma once
+// What a model brings to the I/O layer, so that the command, the Python package and the tests
+// can build it from a built-in name or a file without naming it. A plug-in is a struct:
+//
+//   struct MyPlugin {
+//     using Source = ...;                  // what its file describes (tables, a configuration)
+//     using Models = std::tuple<...>;      // the model types it builds (alternatives of AnyModel)
+//     static constexpr const char* kFileKind = "my_model";  // its files say `model: my_model`
+//     static std::vector<std::string> builtin_names();      // shipped data/models/NAME.yaml
+//     static Source load_file(const std::string& path);     // throws InputError
+//     static const std::string& name(const Source&);
+//     static model::ControlLimits& limits(Source&);         // a maneuver may override the rates
+//     // The model to fly about trim_speed_mps (std::variant over Models).
+//     static std::variant<...> make(const Source&, double trim_speed_mps,
+//     model::ConditionSelection);
+//     // Why the model cannot be flown about this trim speed from this initial speed, or "".
+//     static std::string trim_speed_problem(const Source&, double trim_speed_mps,
+//                                           bool trim_speed_given, double initial_speed_mps,
+//                                           model::ConditionSelection);
+//   };
+//
+// and one line in model_registry.hpp. The types below turn that list into the variants.
+#include <tuple>
+#include <type_traits>
+#include <variant>
+
+namespace tss::io::detail {
+
+template <typename... Tuples>
+struct TupleCat;
+template <typename... A>
+struct TupleCat<std::tuple<A...>> {
+  using type = std::tuple<A...>;
+};
+template <typename... A, typename... B, typename... Rest>
+struct TupleCat<std::tuple<A...>, std::tuple<B...>, Rest...> {
+  using type = typename TupleCat<std::tuple<A..., B...>, Rest...>::type;
+};
+
+template <typename Tuple>
+struct VariantOf;
+template <typename... T>
+struct VariantOf<std::tuple<T...>> {
+  using type = std::variant<T...>;
+};
+
+// std::variant of every plug-in's Models, and of every plug-in's Source.
+template <typename Plugins>
+struct PluginVariants;
+template <typename... P>
+struct PluginVariants<std::tuple<P...>> {
+  using Models = typename VariantOf<typename TupleCat<typename P::Models...>::type>::type;
+  using Sources = std::variant<typename P::Source...>;
+};
+
+// The plug-in whose Source is S.
+template <typename S, typename Plugins>
+struct PluginOfSource;
+template <typename S, typename P, typename... Rest>
+struct PluginOfSource<S, std::tuple<P, Rest...>> {
+  using type = std::conditional_t<std::is_same_v<S, typename P::Source>, P,
+                                  typename PluginOfSource<S, std::tuple<Rest...>>::type>;
+};
+template <typename S>
+struct PluginOfSource<S, std::tuple<>> {
+  using type = void;
+};
+
+}  // namespace tss::io::detail

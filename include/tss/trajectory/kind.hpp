@@ -1,0 +1,77 @@
+#pragma once
+// A built-in maneuver kind as a plug-in: its name, its parameters (with units, defaults and
+// valid ranges), a builder and its own consistency checks. The YAML reader, the property test,
+// the command's `kinds` listing (and so the docs' table) and the Python package read the
+// registry (builtin_kinds.hpp) instead of naming kinds; a new kind is one file in kinds/ and
+// one line there.
+#include <functional>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "tss/trajectory/desired_trajectory.hpp"
+
+namespace tss::trajectory {
+
+struct KindParameter {
+  enum class Range { kAny, kPositive, kNonNegative };
+  std::string key;   // under `trajectory:` in a maneuver file
+  std::string unit;  // "m/s", "m", "s", "deg", "" (a ratio or a word)
+  double default_value = 0.0;
+  Range range = Range::kAny;
+  std::vector<std::string> choices;  // a word: the value is the index of the chosen word
+  std::string description;
+  // Where values are mostly drawn from by the property test (a typical span, not a limit).
+  double typical_min = 0.0, typical_max = 0.0;
+};
+
+// A kind's parameters as given (or defaulted), by key.
+class KindValues {
+ public:
+  void set(const std::string& key, double value) { values_[key] = value; }
+  double operator[](const std::string& key) const {
+    const auto found = values_.find(key);
+    if (found == values_.end()) throw std::logic_error("no trajectory parameter '" + key + "'");
+    return found->second;
+  }
+
+ private:
+  std::map<std::string, double> values_;
+};
+
+// What a kind's own check found wrong: the parameter to blame and why.
+struct KindProblem {
+  std::string key;
+  std::string message;
+};
+
+struct TrajectoryKind {
+  std::string name;
+  std::string description;
+  std::vector<KindParameter> parameters;
+  // The maneuver's duration, s, from its values (a parameter or the sum of its parts).
+  std::function<double(const KindValues&)> duration_s;
+  // Consistency of the values beyond each one's range (parts that fit in the duration), or
+  // nothing; called before build.
+  std::function<std::optional<KindProblem>(const KindValues&)> check;
+  std::function<DesiredTrajectoryPtr(const KindValues&)> build;
+  // Whether a fixed heading can be flown with these values (a turn's heading follows its
+  // track), or the reason it cannot.
+  std::function<std::optional<std::string>(const KindValues&)> heading_problem;
+
+  const KindParameter* parameter(const std::string& key) const {
+    for (const auto& p : parameters) {
+      if (p.key == key) return &p;
+    }
+    return nullptr;
+  }
+  KindValues defaults() const {
+    KindValues v;
+    for (const auto& p : parameters) v.set(p.key, p.default_value);
+    return v;
+  }
+};
+
+}  // namespace tss::trajectory
