@@ -9,18 +9,7 @@
 
 using namespace tss;
 
-namespace {
-
-std::string error_of(const std::string& text, const std::vector<io::Override>& overrides) {
-  try {
-    io::parse_maneuver(text, "m.yaml", ".", overrides);
-  } catch (const io::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-}  // namespace
+using test::parse_error_of;
 
 TEST(ManeuverOverrides, AreTheFileEditedByHand) {
   const std::string edited =
@@ -54,24 +43,26 @@ TEST(ManeuverOverrides, AddMissingSectionsAndLaterOnesWin) {
 
 TEST(ManeuverOverrides, TheFilesOwnErrorKeepsItsLine) {
   const std::string bad = test::valid_maneuver_with("  slow_step: 0.25", "  slow_stepp: 0.25");
-  EXPECT_EQ(error_of(bad, {{"trajectory.duration", "20"}}).rfind("m.yaml:11: unknown key", 0), 0u);
+  EXPECT_EQ(parse_error_of(bad, {{"trajectory.duration", "20"}}).rfind("m.yaml:11: unknown key", 0),
+            0u);
 }
 
 TEST(ManeuverOverrides, AnOverridesErrorNamesTheOverride) {
-  EXPECT_EQ(
-      error_of(test::kValidManeuver, {{"solver.slow_step", "0.5"}, {"trajectory.durtion", "5"}}),
-      "m.yaml:0: override trajectory.durtion=5: unknown key 'durtion' in trajectory");
-  EXPECT_EQ(error_of(test::kValidManeuver, {{"trajectory.duration", "-5"}}),
+  EXPECT_EQ(parse_error_of(test::kValidManeuver,
+                           {{"solver.slow_step", "0.5"}, {"trajectory.durtion", "5"}}),
+            "m.yaml:0: override trajectory.durtion=5: unknown key 'durtion' in trajectory");
+  EXPECT_EQ(parse_error_of(test::kValidManeuver, {{"trajectory.duration", "-5"}}),
             "m.yaml:0: override trajectory.duration=-5: trajectory.duration: must be positive, "
             "got -5");
-  EXPECT_EQ(error_of(test::kValidManeuver, {{"trajectory.kind.x", "1"}}),
+  EXPECT_EQ(parse_error_of(test::kValidManeuver, {{"trajectory.kind.x", "1"}}),
             "m.yaml:0: override trajectory.kind.x=1: trajectory.kind is not a mapping");
-  EXPECT_EQ(error_of(test::kValidManeuver, {{".x", "1"}}),
+  EXPECT_EQ(parse_error_of(test::kValidManeuver, {{".x", "1"}}),
             "m.yaml:0: override .x=1: a key part is empty");
-  EXPECT_NE(error_of(test::kValidManeuver, {{"name", "[unclosed"}}).find("the value is not YAML"),
-            std::string::npos);
+  EXPECT_NE(
+      parse_error_of(test::kValidManeuver, {{"name", "[unclosed"}}).find("the value is not YAML"),
+      std::string::npos);
   // A value of the wrong kind where the file would have a mapping.
-  EXPECT_EQ(
-      error_of(test::kValidManeuver, {{"solver", "3"}}).rfind("m.yaml:0: override solver=3: ", 0),
-      0u);
+  EXPECT_EQ(parse_error_of(test::kValidManeuver, {{"solver", "3"}})
+                .rfind("m.yaml:0: override solver=3: ", 0),
+            0u);
 }

@@ -18,15 +18,6 @@ namespace {
 
 const std::string kWords = "must be a positive integer of at most 1000, got 5000";
 
-std::string yaml_error(const std::string& text, const std::vector<io::Override>& overrides = {}) {
-  try {
-    io::parse_maneuver(text, "m.yaml", ".", overrides);
-  } catch (const io::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 }  // namespace
 
 TEST(OptionsCheckedOnce, FastIntervalsBeyondTheLimitFromCpp) {
@@ -44,8 +35,8 @@ TEST(OptionsCheckedOnce, FastIntervalsBeyondTheLimitFromCpp) {
 TEST(OptionsCheckedOnce, FastIntervalsBeyondTheLimitFromYaml) {
   const std::string text =
       test::valid_maneuver_with("  slow_step: 0.25", "  slow_step: 0.25\n  fast_intervals: 5000");
-  EXPECT_EQ(yaml_error(text), "m.yaml:12: solver.fast_intervals: " + kWords);
-  EXPECT_EQ(yaml_error(test::kValidManeuver, {{"solver.fast_intervals", "5000"}}),
+  EXPECT_EQ(test::parse_error_of(text), "m.yaml:12: solver.fast_intervals: " + kWords);
+  EXPECT_EQ(test::parse_error_of(test::kValidManeuver, {{"solver.fast_intervals", "5000"}}),
             "m.yaml:0: override solver.fast_intervals=5000: solver.fast_intervals: " + kWords);
 }
 
@@ -65,7 +56,7 @@ TEST(OptionsCheckedOnce, HoldSettingsAreCheckedAsAGroup) {
   inverse::TssOptions o;
   o.hold.horizon_s = -1.0;
   EXPECT_EQ(o.problem()->text(), "hold.horizon_s: must not be negative and must be finite, got -1");
-  EXPECT_EQ(yaml_error(test::kValidManeuver, {{"solver.saturation_horizon", "-1"}}),
+  EXPECT_EQ(test::parse_error_of(test::kValidManeuver, {{"solver.saturation_horizon", "-1"}}),
             "m.yaml:0: override solver.saturation_horizon=-1: solver.saturation_horizon: must not "
             "be negative and must be finite, got -1");
 }

@@ -65,23 +65,6 @@ bool optional_bool(const Context& c, const YAML::Node& map, const char* key,
     c.r.fail(map[key], field + ": expected true or false, got '" + map[key].Scalar() + "'");
   }
 }
-// One of a fixed set of words, each naming a value: `solver.predictor: expected helix or rk4,
-// got 'x'` otherwise.
-template <typename T>
-T choice(const Context& c, const YAML::Node& map, const char* key, const std::string& field,
-         std::initializer_list<std::pair<const char*, T>> options, T fallback) {
-  if (!map[key]) return fallback;
-  const std::string word = map[key].Scalar();
-  std::string known;
-  std::size_t i = 0;
-  for (const auto& [name, value] : options) {
-    if (word == name) return value;
-    known += (i == 0 ? "" : i + 1 == options.size() ? " or " : ", ") + std::string(name);
-    ++i;
-  }
-  c.r.fail(map[key], field + ": expected " + known + ", got '" + word + "'");
-}
-
 std::string required_string(const Context& c, const YAML::Node& map, const char* key,
                             const std::string& field) {
   const YAML::Node n = c.r.require(map, key, field);

@@ -51,15 +51,19 @@ struct TrajectoryKind {
   std::string name;
   std::string description;
   std::vector<KindParameter> parameters;
-  // The maneuver's duration, s, from its values (a parameter or the sum of its parts).
-  std::function<double(const KindValues&)> duration_s;
+  // The maneuver's duration, s, from its values: by default its `duration` parameter (a turn:
+  // the sum of its parts).
+  std::function<double(const KindValues&)> duration_s = [](const KindValues& v) {
+    return v["duration"];
+  };
   // Consistency of the values beyond each one's range (parts that fit in the duration), or
   // nothing; called before build.
   std::function<std::optional<KindProblem>(const KindValues&)> check;
   std::function<DesiredTrajectoryPtr(const KindValues&)> build;
-  // Whether a fixed heading can be flown with these values (a turn's heading follows its
-  // track), or the reason it cannot.
-  std::function<std::optional<std::string>(const KindValues&)> heading_problem;
+  // Why a fixed heading cannot be flown with these values (a turn's heading follows its
+  // track), or nothing: by default any heading can.
+  std::function<std::optional<std::string>(const KindValues&)> heading_problem =
+      [](const KindValues&) { return std::optional<std::string>(); };
 
   const KindParameter* parameter(const std::string& key) const {
     for (const auto& p : parameters) {
@@ -73,5 +77,19 @@ struct TrajectoryKind {
     return v;
   }
 };
+
+// The rows the paper's maneuvers share, with each maneuver's default and typical span.
+inline KindParameter altitude_parameter(double default_m) {
+  return {"altitude", "m",
+          default_m,  KindParameter::Range::kAny,
+          {},         "height above the origin (R_D = -altitude)",
+          0,          500};
+}
+inline KindParameter duration_parameter(double default_s, double typical_max_s) {
+  return {"duration", "s",
+          default_s,  KindParameter::Range::kPositive,
+          {},         "length of the maneuver",
+          5,          typical_max_s};
+}
 
 }  // namespace tss::trajectory

@@ -17,17 +17,9 @@ inline TrajectoryKind hurdle_hop_kind() {
       {"height", "m", d.height_m, R::kAny, {}, "height of the hop", -20, 60},
       {"start", "s", d.start_s, R::kAny, {}, "when the hop begins", 0, 5},
       {"hop_duration", "s", d.hop_duration_s, R::kPositive, {}, "length of the hop", 2, 30},
-      {"altitude",
-       "m",
-       d.altitude_m,
-       R::kAny,
-       {},
-       "height above the origin (R_D = -altitude)",
-       0,
-       500},
-      {"duration", "s", d.duration_s, R::kPositive, {}, "length of the maneuver", 5, 40},
+      altitude_parameter(d.altitude_m),
+      duration_parameter(d.duration_s, 40),
   };
-  k.duration_s = [](const KindValues& v) { return v["duration"]; };
   k.check = [](const KindValues& v) { return part_fits(v, "hop_duration"); };
   k.build = [](const KindValues& v) {
     HurdleHop m;
@@ -39,7 +31,6 @@ inline TrajectoryKind hurdle_hop_kind() {
     m.duration_s = v["duration"];
     return make_trajectory(m);
   };
-  k.heading_problem = [](const KindValues&) { return std::optional<std::string>(); };
   return k;
 }
 

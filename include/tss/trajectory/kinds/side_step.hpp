@@ -16,17 +16,9 @@ inline TrajectoryKind side_step_kind() {
       {"distance", "m", d.distance_m, R::kAny, {}, "east displacement", -30, 30},
       {"start", "s", d.start_s, R::kAny, {}, "when the step begins", 0, 5},
       {"step_duration", "s", d.step_duration_s, R::kPositive, {}, "length of the step", 2, 20},
-      {"altitude",
-       "m",
-       d.altitude_m,
-       R::kAny,
-       {},
-       "height above the origin (R_D = -altitude)",
-       0,
-       500},
-      {"duration", "s", d.duration_s, R::kPositive, {}, "length of the maneuver", 5, 30},
+      altitude_parameter(d.altitude_m),
+      duration_parameter(d.duration_s, 30),
   };
-  k.duration_s = [](const KindValues& v) { return v["duration"]; };
   k.check = [](const KindValues& v) { return part_fits(v, "step_duration"); };
   k.build = [](const KindValues& v) {
     SideStep m;
@@ -37,7 +29,6 @@ inline TrajectoryKind side_step_kind() {
     m.duration_s = v["duration"];
     return make_trajectory(m);
   };
-  k.heading_problem = [](const KindValues&) { return std::optional<std::string>(); };
   return k;
 }
 

@@ -24,17 +24,9 @@ inline TrajectoryKind slalom_kind() {
        2},
       {"start", "s", d.start_s, R::kAny, {}, "when the weave begins", 0, 5},
       {"slalom_duration", "s", d.slalom_duration_s, R::kPositive, {}, "length of the weave", 5, 40},
-      {"altitude",
-       "m",
-       d.altitude_m,
-       R::kAny,
-       {},
-       "height above the origin (R_D = -altitude)",
-       0,
-       500},
-      {"duration", "s", d.duration_s, R::kPositive, {}, "length of the maneuver", 5, 50},
+      altitude_parameter(d.altitude_m),
+      duration_parameter(d.duration_s, 50),
   };
-  k.duration_s = [](const KindValues& v) { return v["duration"]; };
   k.check = [](const KindValues& v) { return part_fits(v, "slalom_duration"); };
   k.build = [](const KindValues& v) {
     Slalom m;
@@ -46,7 +38,6 @@ inline TrajectoryKind slalom_kind() {
     m.duration_s = v["duration"];
     return make_trajectory(m);
   };
-  k.heading_problem = [](const KindValues&) { return std::optional<std::string>(); };
   return k;
 }
 

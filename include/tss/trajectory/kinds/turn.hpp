@@ -20,14 +20,7 @@ inline TrajectoryKind turn_kind() {
       {"start", "s", d.start_s, R::kAny, {}, "steady flight before the turn", 0, 5},
       {"turn_duration", "s", d.turn_duration_s, R::kPositive, {}, "length of the turn", 5, 40},
       {"settle", "s", d.settle_s, R::kAny, {}, "steady flight after the turn", 0, 10},
-      {"altitude",
-       "m",
-       d.altitude_m,
-       R::kAny,
-       {},
-       "height above the origin (R_D = -altitude)",
-       0,
-       500},
+      altitude_parameter(d.altitude_m),
   };
   k.duration_s = [](const KindValues& v) { return v["start"] + v["turn_duration"] + v["settle"]; };
   k.check = [](const KindValues& v) -> std::optional<KindProblem> {
