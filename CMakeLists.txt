@@ -18,13 +18,15 @@ option(TSS_BUILD_APPS "Build the tss_inverse command" ON)
 option(TSS_BUILD_FUZZERS "Build the libFuzzer harnesses (clang only; see fuzz/)" OFF)
 option(TSS_BUILD_PYTHON "Build the Python package's module (needs Python with nanobind)" OFF)
 
-# Each shipped model is a folder: include/tss/models/NAME (the model and its compiled.hpp),
-# src/models/NAME (its explicit instantiations, into tss_inverse::models) and its I/O plug-in
-# (include/tss/io/models/NAME.hpp, src/io/models/NAME.cpp, registered in model_registry.hpp).
-# The folders are globbed so that a new model needs no edit here.
+# Each shipped model is a folder: include/tss/models/NAME (the model, its compiled.hpp and its
+# I/O plug-in plugin.hpp, registered in include/tss/models/builtin_models.hpp) and
+# src/models/NAME (its explicit instantiations, into tss_inverse::models, and the plug-in's
+# plugin*.cpp, into tss_inverse::io). The folders are globbed so that a new model needs no
+# edit here.
 file(GLOB TSS_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/models/*/*.cpp)
 file(GLOB TSS_MODEL_PLUGIN_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/models/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/models/*/plugin*.cpp)
+list(REMOVE_ITEM TSS_MODEL_SOURCES ${TSS_MODEL_PLUGIN_SOURCES})
 
 # Reading maneuver and model files (also compiled on its own by the fuzz harness).
 set(TSS_INPUT_SOURCES

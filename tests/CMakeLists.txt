@@ -29,6 +29,8 @@ set(TSS_TEST_SOURCES
   test_helisim_inverse.cpp
   test_cli_nonlinear.cpp
   test_box_least_squares.cpp
+  test_finite_difference.cpp
+  test_held_limit.cpp
   test_saturation.cpp
   test_cli_saturation.cpp)
 

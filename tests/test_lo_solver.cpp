@@ -53,6 +53,11 @@ TEST(LoSolver, LookAheadTracksTheHurdleHopOnAllHelicopters) {
     EXPECT_LT(f.metrics.max_position_error_m, 1.0) << heli;
     EXPECT_TRUE(f.metrics.within_limits) << heli;
     EXPECT_TRUE(f.result.controls_piecewise_constant);
+    // The baselines' own details, and none of the two-timescale method's.
+    ASSERT_NE(f.result.steps(), nullptr) << heli;
+    EXPECT_EQ(f.result.tss(), nullptr) << heli;
+    EXPECT_DOUBLE_EQ(f.result.steps()->look_ahead_s, 0.5) << heli;
+    EXPECT_FALSE(f.result.steps()->slsqp_steps) << heli;
   }
 }
 

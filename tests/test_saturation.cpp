@@ -128,11 +128,11 @@ TEST(HeldFastProblem, BeyondThePositionLimitsNoPointOfTheBoxDoesBetter) {
   }
   // The lateral cyclic, which the roll demand needs most of, is reported held at its range:
   // the exact solution asked for it beyond (the braked held solution may stop short).
-  EXPECT_NE(r.held[0], numerics::Bound::kFree);
-  EXPECT_EQ(r.held_kind[0], inverse::LimitKind::kPosition);
+  EXPECT_NE(r.held[0].side, numerics::Bound::kFree);
+  EXPECT_EQ(r.held[0].kind, inverse::LimitKind::kPosition);
   const int role = core::kDeltaA;
-  EXPECT_TRUE(r.held[0] == numerics::Bound::kUpper ? r.unconstrained(0) > lim.max(role)
-                                                   : r.unconstrained(0) < lim.min(role));
+  EXPECT_TRUE(r.held[0].side == numerics::Bound::kUpper ? r.unconstrained(0) > lim.max(role)
+                                                        : r.unconstrained(0) < lim.min(role));
 }
 
 // With a rate limit of 20 deg/s the box of one step is +-1.25 deg around the trim controls:
@@ -148,7 +148,7 @@ TEST(HeldFastProblem, ARateLimitIsABoxAroundThePreviousControls) {
   ASSERT_TRUE(r.any_held());
   const double reach = core::deg_to_rad(20.0) * c.options.fast_step_s();
   for (int k = 0; k < 3; ++k) EXPECT_LE(std::abs(r.fast_controls(k) - guess(k)), reach + 1e-12);
-  EXPECT_EQ(r.held_kind[0], inverse::LimitKind::kRate);
+  EXPECT_EQ(r.held[0].kind, inverse::LimitKind::kRate);
   auto cost = [&](const Eigen::Vector3d& u) {
     return attitude_residual(fast.integrate(c.trim.x, 0.0, c.commands, u), c.target,
                              c.options.hold.fast_rate_time_s)
@@ -208,8 +208,8 @@ void expect_held_point_beats_its_box(double horizon_s) {
   const auto sol = slow.solve(start, target, guess);
   ASSERT_EQ(sol.status, core::SolverStatus::kConverged) << sol.message;
   ASSERT_TRUE(sol.held());
-  EXPECT_EQ(sol.held_collective, numerics::Bound::kUpper);
-  EXPECT_EQ(sol.held_collective_kind, inverse::LimitKind::kPosition);
+  EXPECT_EQ(sol.held_collective.side, numerics::Bound::kUpper);
+  EXPECT_EQ(sol.held_collective.kind, inverse::LimitKind::kPosition);
   EXPECT_GT(sol.position_residual_m, 1.0);
   const auto& lim = m.limits();
   EXPECT_LE(sol.z(0), lim.max(core::kDeltaC) + 1e-12);
@@ -297,8 +297,8 @@ TEST(HeldSlowProblem, TheCollectiveRateLimitBoundsTheStepFromThePreviousInterval
     } else {
       ASSERT_EQ(sol.status, core::SolverStatus::kConverged);
       EXPECT_LE(std::abs(sol.z(0) - guess(0)), reach + 1e-12);
-      EXPECT_EQ(sol.held_collective, numerics::Bound::kUpper);
-      EXPECT_EQ(sol.held_collective_kind, inverse::LimitKind::kRate);
+      EXPECT_EQ(sol.held_collective.side, numerics::Bound::kUpper);
+      EXPECT_EQ(sol.held_collective.kind, inverse::LimitKind::kRate);
     }
   }
 }

@@ -35,8 +35,11 @@ TEST(TssSolver, SlowConditionIsMetAtEveryInterval) {
   const auto f =
       fly("bo105", trajectory::make_trajectory(trajectory::Slalom{}), test::sideslip(), defaults());
   ASSERT_TRUE(f.result.ok()) << f.result.message;
-  ASSERT_EQ(f.result.slow.size(), 160u);
-  for (const auto& s : f.result.slow)
+  ASSERT_NE(f.result.tss(), nullptr);  // the method's own details, and not the baselines'
+  EXPECT_EQ(f.result.steps(), nullptr);
+  EXPECT_TRUE(f.result.tss()->drift_correction);
+  ASSERT_EQ(f.result.tss()->slow.size(), 160u);
+  for (const auto& s : f.result.tss()->slow)
     EXPECT_LE(s.position_residual_m, 1e-6) << "t = " << s.t_start_s;
 }
 
@@ -152,8 +155,8 @@ TEST(TssSolver, HelixAndRk4PredictorsAgree) {
       fly("bo105", trajectory::make_trajectory(trajectory::HurdleHop{}), test::sideslip(), rk4);
   ASSERT_TRUE(a.result.ok() && b.result.ok());
   double worst = 0.0;
-  for (std::size_t i = 0; i < a.result.slow.size(); ++i) {
-    worst = std::max(worst, std::abs(a.result.slow[i].z(0) - b.result.slow[i].z(0)));
+  for (std::size_t i = 0; i < a.result.tss()->slow.size(); ++i) {
+    worst = std::max(worst, std::abs(a.result.tss()->slow[i].z(0) - b.result.tss()->slow[i].z(0)));
   }
   EXPECT_LT(worst, 2e-3);  // rad of collective over the whole maneuver
   EXPECT_LT(b.metrics.max_position_error_m, 1.0);

@@ -8,14 +8,10 @@ problem, the fast problem and the verification, each also in forward-simulation 
 (one RK4 flight of the maneuver: 4 x 32 evaluations per simulated second), and the slow
 problem's residual evaluations per slow interval. Every figure is deterministic.
 """
-import json
 import pathlib
-import subprocess
 import sys
-import tempfile
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
-EXE = ROOT / "build/release/apps/tss_inverse/tss_inverse"
+from _fly import ROOT, fly
 
 
 def main():
@@ -27,10 +23,7 @@ def main():
           "slow residuals per 0.25 s interval |")
     print("|---|---|---|---|---|---|")
     for path in files:
-        with tempfile.TemporaryDirectory() as d:
-            subprocess.run([str(EXE), str(ROOT / path), "-q", "-o", "out.csv", "--report", "r.json", *extra],
-                           cwd=d, check=False)
-            r = json.loads((pathlib.Path(d) / "r.json").read_text())
+        _, r, _ = fly(ROOT / path, *extra)
         per_sim = 4 * 32 * r["duration_s"]
         intervals = r["duration_s"] / 0.25
         cells = [f"{r[k]} ({r[k] / per_sim:.2f})" for k in

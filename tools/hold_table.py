@@ -7,15 +7,12 @@ example (and the 60 m hop on the nonlinear Bo-105, through a copy of its file na
 bo105_nonlinear) and prints one Markdown row per run from the reports. Every figure is
 deterministic and checked in CI (tools/doc_figures.py).
 """
-import json
-import pathlib
-import subprocess
 import sys
-import tempfile
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
+from _fly import ROOT, command, fly
+
 ARGS = [a for a in sys.argv[1:] if not a.startswith("--")]
-EXE = ROOT / (ARGS[0] if ARGS else "build/release") / "apps/tss_inverse/tss_inverse"
+EXE = command(ARGS[0] if ARGS else "build/release")
 EXAMPLES = ROOT / "examples/saturation"
 
 # (label, file, model override or None)
@@ -26,13 +23,6 @@ ROWS = [
     ("`hurdle_hop_60m_10s_position_limits` (rates 1000 deg/s)", "hurdle_hop_60m_10s_position_limits", None),
     ("`side_step_slow_cyclic` (15 m in 6 s, theta_1c at 4 deg/s)", "side_step_slow_cyclic", None),
 ]
-
-
-def fly(path, mode):
-    with tempfile.TemporaryDirectory() as d:
-        done = subprocess.run([str(EXE), str(path), "--saturation", mode, "--report", "r.json",
-                               "-o", "out.csv", "--quiet"], cwd=d, capture_output=True, text=True)
-        return done.returncode, json.loads((pathlib.Path(d) / "r.json").read_text())
 
 
 def stop_cell(code, r):
@@ -50,20 +40,21 @@ def held_kinds(r):
 def main():
     print("| example | stop | hold: saturation intervals | max error | back within 1 m after the last | final error |")
     print("|---|---|---|---|---|---|")
-    with tempfile.TemporaryDirectory() as d:
-        for label, name, model in ROWS:
-            path = EXAMPLES / f"{name}.yaml"
-            if model:
-                text = path.read_text().replace("builtin: bo105\n", f"builtin: {model}\n")
-                path = pathlib.Path(d) / f"{name}_{model}.yaml"
-                path.write_text(text)
-            stop = stop_cell(*fly(path, "stop"))
-            code, r = fly(path, "hold")
-            assert code == 0, (name, r["message"])
-            back = r["recovery_time_s"]
-            back_text = "never" if back is None else ("at once" if back == 0 else f"{back:.1f} s")
-            print(f"| {label} | {stop} | {len(r['saturation_intervals'])} ({held_kinds(r)}) | "
-                  f"{r['max_position_error_m']:.2f} m | {back_text} | {r['final_position_error_m']:.3f} m |")
+    for label, name, model in ROWS:
+        path = EXAMPLES / f"{name}.yaml"
+        if model:  # a copy naming the other model
+            text = path.read_text().replace("builtin: bo105\n", f"builtin: {model}\n")
+            flights = [fly(None, "--saturation", mode, exe=EXE, text=text, stem=f"{name}_{model}")
+                       for mode in ("stop", "hold")]
+        else:
+            flights = [fly(path, "--saturation", mode, exe=EXE) for mode in ("stop", "hold")]
+        stop = stop_cell(*flights[0][:2])
+        code, r = flights[1][:2]
+        assert code == 0, (name, r["message"])
+        back = r["recovery_time_s"]
+        back_text = "never" if back is None else ("at once" if back == 0 else f"{back:.1f} s")
+        print(f"| {label} | {stop} | {len(r['saturation_intervals'])} ({held_kinds(r)}) | "
+              f"{r['max_position_error_m']:.2f} m | {back_text} | {r['final_position_error_m']:.3f} m |")
 
 
 if __name__ == "__main__":

@@ -8,29 +8,20 @@ section every table is printed, each after its name; --bo105, --bo105-paper, --v
 --fast-control-forces and --nonlinear (the paper's maneuvers on the Helisim-level models,
 three methods) print one each: the docs' blocks, checked by tools/doc_figures.py.
 """
-import json
-import pathlib
-import subprocess
 import sys
-import tempfile
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
+from _fly import ROOT, command, fly
+
 ARGS = [a for a in sys.argv[1:] if not a.startswith("--")]
-EXE = ROOT / (ARGS[0] if ARGS else "build/release") / "apps/tss_inverse/tss_inverse"
+EXE = command(ARGS[0] if ARGS else "build/release")
 MANEUVERS = ["hurdle_hop", "slalom_sideslip", "slalom_heading", "side_step",
              "turn_left_40s", "turn_right_40s", "turn_left_20s", "turn_right_20s"]
 
 
 def run(yaml_text, stem, *args, with_csv=False):
-    with tempfile.TemporaryDirectory() as d:
-        path = pathlib.Path(d) / f"{stem}.yaml"
-        path.write_text(yaml_text)
-        proc = subprocess.run([str(EXE), str(path), "--report", "r.json", "-o", "out.csv", "--quiet", *args],
-                              cwd=d, capture_output=True, text=True)
-        report = json.loads((pathlib.Path(d) / "r.json").read_text())
-        if with_csv:
-            return report, proc.returncode, read_csv(pathlib.Path(d) / "out.csv")
-        return report, proc.returncode
+    code, report, rows = fly(None, *args, exe=EXE, text=yaml_text, stem=stem,
+                             read_csv=read_csv if with_csv else None)
+    return (report, code, rows) if with_csv else (report, code)
 
 
 def read_csv(path):

@@ -15,20 +15,15 @@ import json
 import pathlib
 import statistics
 import subprocess
-import tempfile
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
-EXE = ROOT / "build/release/apps/tss_inverse/tss_inverse"
+from _fly import ROOT, fly
 
 
 def measure(maneuver, method, repeat):
     cpu, report = [], None
-    with tempfile.TemporaryDirectory() as d:
-        for _ in range(repeat):
-            subprocess.run([str(EXE), str(maneuver), "--method", method, "--report", "r.json", "-o", "out.csv",
-                            "--quiet"], cwd=d, capture_output=True)
-            report = json.loads((pathlib.Path(d) / "r.json").read_text())
-            cpu.append(report["cpu_seconds"])
+    for _ in range(repeat):
+        _, report, _ = fly(maneuver, "--method", method)
+        cpu.append(report["cpu_seconds"])
     return statistics.median(cpu), report
 
 

@@ -11,16 +11,6 @@ namespace tss::app {
 
 namespace {
 
-std::string range_text(const trajectory::KindParameter& p) {
-  using R = trajectory::KindParameter::Range;
-  if (!p.choices.empty()) {
-    std::string words;
-    for (const auto& c : p.choices) words += (words.empty() ? "" : " | ") + c;
-    return words;
-  }
-  return p.range == R::kPositive ? "> 0" : p.range == R::kNonNegative ? ">= 0" : "any";
-}
-
 std::string default_text(const trajectory::KindParameter& p) {
   if (!p.choices.empty()) return p.choices[static_cast<std::size_t>(p.default_value)];
   return core::number_text(p.default_value);
@@ -46,7 +36,7 @@ int kinds_command(int argc, char** argv) {
       for (const auto& p : k.parameters) {
         std::printf("| `%s` | %s | %s | %s | %s |\n", p.key.c_str(),
                     p.unit.empty() ? "" : p.unit.c_str(), default_text(p).c_str(),
-                    range_text(p).c_str(), p.description.c_str());
+                    trajectory::valid_text(p).c_str(), p.description.c_str());
       }
       std::printf("\n");
       continue;
@@ -54,7 +44,8 @@ int kinds_command(int argc, char** argv) {
     std::printf("%s: %s\n", k.name.c_str(), k.description.c_str());
     for (const auto& p : k.parameters) {
       std::printf("  %-16s %-4s default %-8s (%s) %s\n", p.key.c_str(), p.unit.c_str(),
-                  default_text(p).c_str(), range_text(p).c_str(), p.description.c_str());
+                  default_text(p).c_str(), trajectory::valid_text(p).c_str(),
+                  p.description.c_str());
     }
   }
   return 0;

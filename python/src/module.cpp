@@ -20,6 +20,7 @@
 #include "tss/io/input_error.hpp"
 #include "tss/io/model_file.hpp"
 #include "tss/io/trim_report.hpp"
+#include "tss/trajectory/builtin_kinds.hpp"
 
 namespace nb = nanobind;
 using tss::python::Run;
@@ -115,6 +116,38 @@ std::string csv_text(const Run& run) {
   return out.str();
 }
 
+// The registry of maneuver kinds (tss/trajectory/builtin_kinds.hpp) as plain Python data:
+// one dict per kind, its parameters in the order the docs' table lists them.
+nb::list trajectory_kinds() {
+  nb::list kinds;
+  for (const auto& k : tss::trajectory::builtin_kinds()) {
+    nb::list parameters;
+    for (const auto& p : k.parameters) {
+      nb::dict d;
+      d["key"] = p.key;
+      d["unit"] = p.unit;
+      if (p.choices.empty()) {
+        d["default"] = p.default_value;
+      } else {
+        d["default"] = p.choices[static_cast<std::size_t>(p.default_value)];
+      }
+      d["valid"] = tss::trajectory::valid_text(p);
+      nb::list choices;
+      for (const auto& c : p.choices) choices.append(c);
+      d["choices"] = nb::tuple(choices);
+      d["description"] = p.description;
+      d["typical"] = nb::make_tuple(p.typical_min, p.typical_max);
+      parameters.append(d);
+    }
+    nb::dict kind;
+    kind["name"] = k.name;
+    kind["description"] = k.description;
+    kind["parameters"] = parameters;
+    kinds.append(kind);
+  }
+  return kinds;
+}
+
 }  // namespace
 
 NB_MODULE(_core, m) {
@@ -128,6 +161,8 @@ NB_MODULE(_core, m) {
   };
   m.attr("STATE_NAMES") = names(tss::core::kStateNames);
   m.attr("CONTROL_NAMES") = names(tss::core::kControlNames);
+  m.def("trajectory_kinds", &trajectory_kinds,
+        "The built-in maneuver kinds (the registry the YAML reader reads), as dicts.");
   m.def("set_data_directory", &tss::io::set_data_directory, nb::arg("directory"),
         "Where the shipped models are (the package's data/).");
   m.def("solve", &solve, nb::arg("text"), nb::arg("label"), nb::arg("base_directory"),

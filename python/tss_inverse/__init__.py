@@ -8,6 +8,7 @@
     results = tss_inverse.solve_many([(path, {"solver.method": m}) for m in ("tss", "lo")],
                                      threads=2)
     table = tss_inverse.sweep(path, grid={"trajectory.height": [10, 20, 40]})
+    [k.name for k in tss_inverse.trajectory_kinds()]   # the maneuver kinds and their keys
 
 The solves run in the C++ library (the command's own code) with the GIL released.
 """
@@ -15,6 +16,7 @@ The solves run in the C++ library (the command's own code) with the GIL released
 from . import _core
 from ._paths import DATA_DIR
 from .commands import CommandFailed, analyze, trim
+from .kinds import KindParameter, TrajectoryKind, trajectory_kinds
 from .result import CONTROL_NAMES, STATE_NAMES, Result
 from .solving import solve, solve_many
 from .sweep import sweep
@@ -23,7 +25,7 @@ from .sweep import sweep
 _core.set_data_directory(str(DATA_DIR))
 
 __all__ = [
-    "CONTROL_NAMES", "CommandFailed", "DATA_DIR", "Result", "STATE_NAMES", "analyze", "solve",
-    "solve_many", "sweep", "trim",
+    "CONTROL_NAMES", "CommandFailed", "DATA_DIR", "KindParameter", "Result", "STATE_NAMES",
+    "TrajectoryKind", "analyze", "solve", "solve_many", "sweep", "trajectory_kinds", "trim",
 ]
 __version__ = "0.1.0"

@@ -70,6 +70,9 @@ RunTable run_table(const RunDescription& run) {
 
   table.values.reserve(r.flown.time_s.size() * table.columns.size());
   auto add = [&](double v) { table.values.push_back(v); };
+  // One slow record per interval for the two-timescale method; none for LO.
+  static const std::vector<inverse::SlowRecord> kNoSlowRecords;
+  const std::vector<inverse::SlowRecord>& slow = r.tss() ? r.tss()->slow : kNoSlowRecords;
   for (std::size_t k = 0; k < r.flown.time_s.size(); ++k) {
     const double t = r.flown.time_s[k];
     const State& x = r.flown.state[k];
@@ -81,9 +84,9 @@ RunTable run_table(const RunDescription& run) {
                                          : r.commands.value(t);
     const auto slow_index =
         std::min(static_cast<std::size_t>(t / run.maneuver->solver.tss.slow_step_s),
-                 r.slow.empty() ? 0 : r.slow.size() - 1);
+                 slow.empty() ? 0 : slow.size() - 1);
     const Vector3<double> bar =
-        r.slow.empty() ? Vector3<double>::Constant(NAN) : r.slow[slow_index].fast_controls_bar;
+        slow.empty() ? Vector3<double>::Constant(NAN) : slow[slow_index].fast_controls_bar;
     add(t);
     for (int i : {kRN, kRE, kRD}) add(x(i));
     for (int i = 0; i < 3; ++i) add(des.position(i));
@@ -172,7 +175,7 @@ std::string report_json(const RunDescription& run) {
                          {"max_position_error_after_m", sat.max_error_after_m}});
   }
   j["saturation_intervals"] = intervals;
-  j["held_slow_intervals"] = r.held_slow_intervals;
+  j["held_slow_intervals"] = r.tss() ? r.tss()->held_slow_intervals : 0;
   j["unmet_held_steps"] = r.unmet_held_steps;
   j["recovery_time_s"] = number_or_null(m.recovery_time_s);
   j["saturated_control"] = r.failed_control >= 0

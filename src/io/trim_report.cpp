@@ -6,32 +6,24 @@
 
 #include "tss/core/units.hpp"
 #include "tss/io/maneuver_file.hpp"
+#include "tss/io/model_registry.hpp"
 #include "tss/models/compiled_models.hpp"  // trim and analysis compiled once
 
 namespace tss::io {
 
 namespace {
 
-// What only the nonlinear model knows about its trim: rotor power, inflow, flapping.
+// What only the model knows about its trim (its plug-in's trim_details), at each dotted path.
 template <typename Model>
-void add_rotor_state(const Model&, const model::StateOf<Model>&, const core::Control&,
-                     nlohmann::json&) {}
-template <model::helisim::InflowKind K>
-void add_rotor_state(const model::helisim::HelisimModel<K>& m,
-                     const model::StateOf<model::helisim::HelisimModel<K>>& x,
-                     const core::Control& u, nlohmann::json& j) {
-  const auto e = m.evaluate(x, u);
-  j["rotor"] = {{"main_rotor_power_kW", e.main_rotor_power_W / 1000.0},
-                {"tail_rotor_power_kW", e.tail_rotor_power_W / 1000.0},
-                {"total_power_kW", (e.main_rotor_power_W + e.tail_rotor_power_W) / 1000.0},
-                {"thrust_coefficient", e.disc.C_T},
-                {"inflow_lambda_i0", e.disc.lambda_i0},
-                {"inflow_gradient_kx", e.disc.k_x},
-                {"tail_rotor_inflow_lambda_i", e.tail_rotor_lambda_i},
-                {"flapping_deg",
-                 {{"beta_0", core::rad_to_deg(e.flapping_shaft(0))},
-                  {"beta_1c", core::rad_to_deg(e.flapping_shaft(1))},
-                  {"beta_1s", core::rad_to_deg(e.flapping_shaft(2))}}}};
+void add_trim_details(const Model& m, const model::StateOf<Model>& x, const core::Control& u,
+                      nlohmann::json& j) {
+  using Plugin = typename detail::PluginOfModel<Model, ModelPlugins>::type;
+  for (const ReportValue& v : Plugin::trim_details(m, x, u)) {
+    std::string pointer = "/" + v.path;
+    for (char& c : pointer)
+      if (c == '.') c = '/';
+    j[nlohmann::json::json_pointer(pointer)] = v.value;
+  }
 }
 
 template <typename Model>
@@ -57,7 +49,7 @@ JsonReport trim_json(const Model& m, double speed_mps) {
         {"fraction", m.limits().fraction(i, t.control(i))}};
   }
   for (int i = 0; i < poles.size(); ++i) j["poles"].push_back({poles(i).real(), poles(i).imag()});
-  if (converged) add_rotor_state(m, t.state, t.control, j);
+  if (converged) add_trim_details(m, t.state, t.control, j);
   return {j.dump(2), converged};
 }
 

@@ -14,6 +14,7 @@
 #include "tss/model/linearize.hpp"
 #include "tss/model/rigid_body.hpp"
 #include "tss/model/trim.hpp"
+#include "tss/numerics/finite_difference.hpp"
 
 namespace tss::analysis {
 
@@ -69,12 +70,14 @@ Eigen::MatrixXd output_matrix(const Eigen::MatrixBase<Derived>& x, core::ExtraCo
     C(3, core::kPsi) = 1.0;
     return C;
   }
-  for (int j = 0; j < x.size(); ++j) {
-    State xp = x, xm = x;
-    xp(j) += 1e-6;
-    xm(j) -= 1e-6;
-    C(3, j) = (model::sideslip_rad(xp) - model::sideslip_rad(xm)) / 2e-6;
-  }
+  const auto sideslip = [](const State& xs) {
+    return Eigen::Matrix<double, 1, 1>(model::sideslip_rad(xs));
+  };
+  constexpr numerics::DifferenceStep kStep{1e-6, numerics::DifferenceStep::kAbsolute,
+                                           numerics::FiniteDifference::kCentral};
+  const State x_plain = x;
+  C.row(3) = numerics::difference_jacobian<1, Derived::RowsAtCompileTime>(
+      sideslip, x_plain, Eigen::Matrix<double, 1, 1>::Zero(), kStep);
   return C;
 }
 

@@ -10,12 +10,14 @@
 // by the box-constrained least-squares solution (numerics/box_least_squares.hpp). Fixed-size
 // types only: no heap allocation.
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "tss/core/rotation.hpp"
 #include "tss/core/solver_status.hpp"
 #include "tss/inverse/command_spline.hpp"
 #include "tss/inverse/options.hpp"
+#include "tss/inverse/saturation.hpp"
 #include "tss/model/model_concept.hpp"
 #include "tss/numerics/box_least_squares.hpp"
 #include "tss/numerics/newton.hpp"
@@ -39,16 +41,14 @@ struct FastResult {
   core::Vector3<double> unconstrained = core::Vector3<double>::Zero();
   bool unconstrained_converged = false;
   // hold: the fast controls (delta_A, delta_B, delta_P) held on a bound of the box or asked
-  // beyond it, and which limit that bound is.
-  numerics::BoundSet<3> held{numerics::Bound::kFree, numerics::Bound::kFree,
-                             numerics::Bound::kFree};
-  std::array<LimitKind, 3> held_kind{};
+  // beyond it, which limit that bound is and the demand past it (classify_held).
+  std::array<HeldLimit, 3> held{};
   // hold: the box solution missed the tolerance with no control on a bound (an interior local
   // minimum of the attitude error): flown, counted, not a saturation.
   bool held_unmet = false;
   bool any_held() const {
-    for (auto b : held)
-      if (b != numerics::Bound::kFree) return true;
+    for (const HeldLimit& h : held)
+      if (h.held()) return true;
     return false;
   }
 };
@@ -160,18 +160,10 @@ class FastProblem {
     result.end_state = x_end;
     result.residual_rad = held.residual.template lpNorm<Eigen::Infinity>();
     for (int k = 0; k < 3; ++k) {
-      const int role = kFastRoles[k];
-      numerics::Bound side = held.bounds[k];
-      // A demand beyond the box is a saturation even where the braked solution is inside it.
-      if (side == numerics::Bound::kFree && result.unconstrained_converged) {
-        if (u(k) > hi(k)) side = numerics::Bound::kUpper;
-        if (u(k) < lo(k)) side = numerics::Bound::kLower;
-      }
-      result.held[k] = side;
-      const bool upper = side == numerics::Bound::kUpper;
-      const bool at_position =
-          (upper ? hi(k) : lo(k)) == (upper ? limits.max(role) : limits.min(role));
-      result.held_kind[k] = at_position ? LimitKind::kPosition : LimitKind::kRate;
+      const double demand =
+          result.unconstrained_converged ? u(k) : std::numeric_limits<double>::quiet_NaN();
+      result.held[k] = classify_held(limits, kFastRoles[k], held.bounds[k], lo(k), hi(k),
+                                     fast_guess(k), demand, h);
     }
     // Whatever finite point the box solve ends at is the best this sub-interval can do inside
     // the limits (a run in hold mode goes to the end); only a non-finite one fails.

@@ -8,6 +8,9 @@
 
 // The solver classes and both solve overloads for one model type; `extern` or nothing.
 #define TSS_SOLVERS_FOR_MODEL(EXTERN, MODEL)                                                    \
+  EXTERN template class tss::inverse::SlowConditions<MODEL>;                                    \
+  EXTERN template class tss::inverse::SquareSlowProblem<MODEL>;                                 \
+  EXTERN template class tss::inverse::HeldSlowProblem<MODEL>;                                   \
   EXTERN template class tss::inverse::SlowProblem<MODEL>;                                       \
   EXTERN template class tss::inverse::FastProblem<MODEL>;                                       \
   EXTERN template class tss::inverse::TssSolver<MODEL>;                                         \

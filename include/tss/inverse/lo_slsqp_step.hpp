@@ -15,6 +15,7 @@
 #include "tss/model/model_concept.hpp"
 #include "tss/model/rigid_body.hpp"
 #include "tss/numerics/box_least_squares.hpp"
+#include "tss/numerics/finite_difference.hpp"
 #include "tss/numerics/slsqp.hpp"
 #include "tss/sim/counted_dynamics.hpp"
 #include "tss/sim/rk4.hpp"
@@ -43,7 +44,8 @@ class LoSlsqpStep : private numerics::SlsqpProblem {
   // in J; an evaluation budget per step far above what a converging step needs (about 44).
   static constexpr numerics::SlsqpSettings kSettings{1e-10, 0.0, 1e-14};
   static constexpr int kMaxEvaluations = 400;
-  static constexpr double kDifferenceStep = 1e-6;  // the Newton variant's forward difference
+  // The Newton variant's forward difference (numerics::NewtonSettings' default).
+  static constexpr numerics::DifferenceStep kDifferenceStep{1e-6};
 
   struct Outcome {
     core::SolverStatus status = core::SolverStatus::kMaxIterations;
@@ -117,12 +119,11 @@ class LoSlsqpStep : private numerics::SlsqpProblem {
       found_e_ = e;
       slsqp_.force_stop();
     }
-    if (grad) {
-      for (int j = 0; j < core::kControlSize; ++j) {
-        core::Control up = u;
-        up(j) += kDifferenceStep;
-        grad[j] = e.dot((error(up) - e) / kDifferenceStep);
-      }
+    if (grad) {  // of 1/2 |e|^2: J^T e, column by column
+      const Eigen::Matrix<double, 4, core::kControlSize> J =
+          numerics::difference_jacobian<4, core::kControlSize>(
+              [&](const core::Control& up) { return error(up); }, u, e, kDifferenceStep);
+      for (int j = 0; j < core::kControlSize; ++j) grad[j] = e.dot(J.col(j));
     }
     return 0.5 * e.squaredNorm();
   }

@@ -48,6 +48,18 @@ class LoSolver {
     core::Control unconstrained = core::Control::Constant(NAN);
     bool unconstrained_converged = false;
     bool unmet = false;  // hold: the box's best point missed the tolerance
+
+    // What a step solver returned, before the limits are looked at.
+    static StepOutcome found(core::SolverStatus status, const core::Control& u,
+                             const OutputError& residual, int iterations, const char* counted) {
+      StepOutcome step;
+      step.status = status;
+      step.u = u;
+      step.residual = residual;
+      step.iterations = iterations;
+      step.counted = counted;
+      return step;
+    }
   };
   static constexpr std::array<bool, core::kControlSize> kAllControls{true, true, true, true};
 
@@ -60,12 +72,15 @@ class LoSolver {
 
   using State = model::StateOf<Model>;
 
-  // x0, u0: the trimmed initial state (internal states included) and controls.
+  // x0, u0: the trimmed initial state (internal states included) and controls. Each step of
+  // delta_t: the step's box, its solution (step_by_newton or step_by_slsqp), the holds it
+  // records or the failure it ends the run with, then the step flown.
   InverseResult solve(const State& x0, const core::Control& u0) {
     InverseResult result;
-    result.method =
-        options_.delay_s > options_.step_s * (1.0 + 1e-9) ? Method::kLo : Method::kIntegration;
+    result.method = look_ahead() ? Method::kLo : Method::kIntegration;
     result.controls_piecewise_constant = true;
+    result.details =
+        StepDetails{options_.delay_s, options_.step_solver == LoOptions::StepSolver::kSlsqp};
     if (const auto problem = options_.problem()) {  // a caller of this class, not solve()
       result.status = core::SolverStatus::kInvalidInput;
       result.message = "invalid options: lo." + problem->text();
@@ -76,101 +91,24 @@ class LoSolver {
     result.commands = CommandSpline(0.0, options_.step_s, z0);  // no attitude commands in LO
     sim::CountedDynamics<Model> f(model_);
     const int steps = static_cast<int>(std::floor(desired_.duration_s() / options_.step_s + 1e-9));
-    const int look_ahead =
-        static_cast<int>(std::lround(options_.delay_s / options_.integration_step_s));
     const int per_step =
         static_cast<int>(std::lround(options_.step_s / options_.integration_step_s));
-    const double h = options_.integration_step_s;
     result.fast_controls.reserve(static_cast<std::size_t>(steps) + 1);  // no growth in the loop
-    numerics::NewtonSettings settings;
-    settings.max_iterations = options_.max_newton_iterations;
-    settings.tolerance = options_.position_tolerance_m;
-    settings.update = options_.jacobian_update;
 
     const double c0 = phase_seconds_now();
     State x = x0;
     core::Control u = u0, u_before = u0;
-    numerics::NewtonJacobian<4> jacobian;  // carried from step to step, refreshed when it stalls
-    // Except for the integration method: its outputs at the end of one short step make the
-    // system ill-conditioned, and a carried Jacobian or an extrapolated start leaves
-    // tolerance-level chatter in the controls (8.3 sign changes/s on the slalom instead of
-    // 0.95), so each of its steps starts afresh from the last controls.
-    const bool carry_over = options_.delay_s > options_.step_s * (1.0 + 1e-9);
-    const bool newton = options_.step_solver == LoOptions::StepSolver::kNewton;
-    const bool hold = options_.saturation == SaturationMode::kHold;
+    numerics::NewtonJacobian<4> jacobian;     // carried from step to step, refreshed when it stalls
     std::optional<LoSlsqpStep<Model>> slsqp;  // its optimizer only when it is used
-    if (!newton) slsqp.emplace(f, options_, constraint_);
+    if (options_.step_solver == LoOptions::StepSolver::kSlsqp)
+      slsqp.emplace(f, options_, constraint_);
     for (int k = 0; k < steps; ++k) {
       const double t = k * options_.step_s;
-      const auto des = desired_.at(t + options_.delay_s);
-      StepOutcome step;
+      const core::Vector3<double> target = desired_.at(t + options_.delay_s).position;
       const ControlBox box = step_box(model_.limits(), u, options_.step_s);
-      auto output_error = [&](const core::Control& uk, bool) {
-        return look_ahead_output_error(sim::rk4_steps(f, x, uk, h, look_ahead), des.position,
-                                       constraint_);
-      };
-      if (newton) {
-        // Linear extrapolation from the two previous steps starts Newton closer (as in the
-        // fast problem).
-        const core::Control start = carry_over && k > 0 ? core::Control(2.0 * u - u_before) : u;
-        numerics::NewtonJacobian<4> this_step_only;
-        const auto outcome = numerics::solve_newton<4>(output_error, start, settings,
-                                                       carry_over ? jacobian : this_step_only);
-        result.stats.newton_iterations += outcome.iterations;
-        const LimitViolation v =
-            first_limit_violation(model_.limits(), u, options_.step_s, outcome.x, kAllControls);
-        step.status = outcome.status;
-        step.u = outcome.x;
-        step.residual = outcome.residual;
-        step.iterations = outcome.iterations;
-        step.counted = "Newton iterations";
-        step.violated = v.control;
-        step.violation = v;
-        if (step.status == core::SolverStatus::kConverged && step.violated >= 0)
-          step.status = core::SolverStatus::kSaturated;
-        if (step.status != core::SolverStatus::kConverged && hold) {
-          // The best controls inside the step's box, from Newton's answer where it has one.
-          numerics::BoxGaussNewtonSettings box_settings;
-          box_settings.tolerance = options_.position_tolerance_m;
-          const auto held = numerics::solve_box_gauss_newton<4, 4>(
-              output_error, outcome.x.allFinite() ? outcome.x : u, box.lo, box.hi, box_settings);
-          result.stats.newton_iterations += held.iterations;
-          step.bounds = held.bounds;
-          step.unconstrained = outcome.x;
-          step.unconstrained_converged = outcome.status == core::SolverStatus::kConverged;
-          step.u = held.x;
-          step.residual = held.residual;
-          // As in the fast problem: any finite point of the box is this step's best.
-          step.status = held.finite && held.x.allFinite() ? core::SolverStatus::kConverged
-                                                          : core::SolverStatus::kNonFinite;
-          step.unmet = !held.residual_met;
-        }
-      } else {
-        // Warm start: the last controls. Stop mode: within the position limits as published
-        // (a rate beyond its limit is then a saturation); hold: within the step's box.
-        const auto outcome = hold ? slsqp->solve(x, des.position, u, box.lo, box.hi)
-                                  : slsqp->solve(x, des.position, u);
-        result.stats.slow_evaluations += outcome.evaluations;
-        step.status = outcome.status;
-        step.u = outcome.u;
-        step.residual = outcome.residual;
-        step.iterations = outcome.evaluations;
-        step.counted = "SLSQP evaluations";
-        step.violated = outcome.bound_control;
-        const LimitViolation v =
-            first_limit_violation(model_.limits(), u, options_.step_s, outcome.u, kAllControls);
-        if (step.status == core::SolverStatus::kConverged && v.control >= 0) {
-          step.status = core::SolverStatus::kSaturated;
-          step.violated = v.control;
-          step.violation = v;
-        }
-        if (hold && step.u.allFinite() && step.status != core::SolverStatus::kConverged) {
-          step.status = core::SolverStatus::kConverged;  // SLSQP's point inside the box
-          step.bounds = outcome.bounds;
-          step.unmet =
-              step.residual.template lpNorm<Eigen::Infinity>() > options_.position_tolerance_m;
-        }
-      }
+      const StepOutcome step = slsqp ? step_by_slsqp(*slsqp, x, target, u, box, result.stats)
+                                     : step_by_newton(f, x, target, u, k > 0 ? &u_before : nullptr,
+                                                      box, jacobian, result.stats);
       if (step.status == core::SolverStatus::kConverged) {
         record_step_hold(step, u, t, box);
         const bool on_a_bound =
@@ -179,29 +117,13 @@ class LoSolver {
         if (step.unmet && !on_a_bound) ++result.unmet_held_steps;
       }
       if (step.status != core::SolverStatus::kConverged) {
-        result.status = step.status;
-        result.failure_time_s = t;
-        result.end_time_s = t;
-        if (result.status == core::SolverStatus::kSaturated) {
-          const int c = step.violated;
-          result.failed_control = c;
-          const LimitViolation v = step.violation.control >= 0
-                                       ? step.violation
-                                       : LimitViolation{c, LimitKind::kPosition, 0.0};
-          result.failed_limit = v.kind;
-          result.message = limit_message(t, v, step.u(c), model_.limits());
-        } else {
-          result.message = "no convergence at t = " + std::to_string(t) + " s: output residual " +
-                           std::to_string(step.residual.template lpNorm<Eigen::Infinity>()) +
-                           " after " + std::to_string(step.iterations) + " " + step.counted;
-        }
+        stop_at(step, t, result);
         break;
       }
-      const core::Control outcome_u = step.u;
       u_before = u;
-      u = outcome_u;
+      u = step.u;
       result.fast_controls.push_back(t, u);
-      x = sim::rk4_steps(f, x, u, h, per_step);
+      x = sim::rk4_steps(f, x, u, options_.integration_step_s, per_step);
       result.end_time_s = t + options_.step_s;
       if (progress_) progress_(result.end_time_s, desired_.duration_s());
     }
@@ -216,21 +138,125 @@ class LoSolver {
   }
 
  private:
-  // The controls a held step kept on a bound of its box, over [t, t + delta_t].
+  // LO looks ahead past its step; the integration method matches at the step's end.
+  bool look_ahead() const { return options_.delay_s > options_.step_s * (1.0 + 1e-9); }
+
+  // The outputs a look-ahead after the step with the controls uk held, minus the target.
+  OutputError output_error(sim::CountedDynamics<Model>& f, const State& x,
+                           const core::Vector3<double>& target, const core::Control& uk) const {
+    const int look_ahead_steps =
+        static_cast<int>(std::lround(options_.delay_s / options_.integration_step_s));
+    return look_ahead_output_error(
+        sim::rk4_steps(f, x, uk, options_.integration_step_s, look_ahead_steps), target,
+        constraint_);
+  }
+
+  // One step by Newton on the square system from the last controls u (u_before: the step
+  // before, for the extrapolated start; null on the first step); hold: the best controls
+  // inside the box where Newton's leave it or fail.
+  StepOutcome step_by_newton(sim::CountedDynamics<Model>& f, const State& x,
+                             const core::Vector3<double>& target, const core::Control& u,
+                             const core::Control* u_before, const ControlBox& box,
+                             numerics::NewtonJacobian<4>& jacobian, InverseStats& stats) const {
+    auto residual = [&](const core::Control& uk, bool) { return output_error(f, x, target, uk); };
+    numerics::NewtonSettings settings;
+    settings.max_iterations = options_.max_newton_iterations;
+    settings.tolerance = options_.position_tolerance_m;
+    settings.update = options_.jacobian_update;
+    // Except for the integration method, the Jacobian is carried from step to step and Newton
+    // starts from a linear extrapolation of the two previous steps (as in the fast problem).
+    // The integration method's outputs at the end of one short step make the system
+    // ill-conditioned, and a carried Jacobian or an extrapolated start leaves tolerance-level
+    // chatter in the controls (8.3 sign changes/s on the slalom instead of 0.95), so each of
+    // its steps starts afresh from the last controls.
+    const bool carry_over = look_ahead();
+    const core::Control start = carry_over && u_before ? core::Control(2.0 * u - *u_before) : u;
+    numerics::NewtonJacobian<4> this_step_only;
+    const auto outcome = numerics::solve_newton<4>(residual, start, settings,
+                                                   carry_over ? jacobian : this_step_only);
+    stats.newton_iterations += outcome.iterations;
+    const LimitViolation v =
+        first_limit_violation(model_.limits(), u, options_.step_s, outcome.x, kAllControls);
+    StepOutcome step = StepOutcome::found(outcome.status, outcome.x, outcome.residual,
+                                          outcome.iterations, "Newton iterations");
+    step.violated = v.control;
+    step.violation = v;
+    if (step.status == core::SolverStatus::kConverged && step.violated >= 0)
+      step.status = core::SolverStatus::kSaturated;
+    if (step.status == core::SolverStatus::kConverged ||
+        options_.saturation != SaturationMode::kHold)
+      return step;
+    // The best controls inside the step's box, from Newton's answer where it has one.
+    numerics::BoxGaussNewtonSettings box_settings;
+    box_settings.tolerance = options_.position_tolerance_m;
+    const auto held = numerics::solve_box_gauss_newton<4, 4>(
+        residual, outcome.x.allFinite() ? outcome.x : u, box.lo, box.hi, box_settings);
+    stats.newton_iterations += held.iterations;
+    step.bounds = held.bounds;
+    step.unconstrained = outcome.x;
+    step.unconstrained_converged = outcome.status == core::SolverStatus::kConverged;
+    step.u = held.x;
+    step.residual = held.residual;
+    // As in the fast problem: any finite point of the box is this step's best.
+    step.status = held.finite && held.x.allFinite() ? core::SolverStatus::kConverged
+                                                    : core::SolverStatus::kNonFinite;
+    step.unmet = !held.residual_met;
+    return step;
+  }
+
+  // One step by SLSQP, warm-started at the last controls u. Stop mode: within the position
+  // limits as published (a rate beyond its limit is then a saturation); hold: within the
+  // step's box.
+  StepOutcome step_by_slsqp(LoSlsqpStep<Model>& slsqp, const State& x,
+                            const core::Vector3<double>& target, const core::Control& u,
+                            const ControlBox& box, InverseStats& stats) const {
+    const bool hold = options_.saturation == SaturationMode::kHold;
+    const auto outcome =
+        hold ? slsqp.solve(x, target, u, box.lo, box.hi) : slsqp.solve(x, target, u);
+    stats.slow_evaluations += outcome.evaluations;
+    StepOutcome step = StepOutcome::found(outcome.status, outcome.u, outcome.residual,
+                                          outcome.evaluations, "SLSQP evaluations");
+    step.violated = outcome.bound_control;
+    const LimitViolation v =
+        first_limit_violation(model_.limits(), u, options_.step_s, outcome.u, kAllControls);
+    if (step.status == core::SolverStatus::kConverged && v.control >= 0) {
+      step.status = core::SolverStatus::kSaturated;
+      step.violated = v.control;
+      step.violation = v;
+    }
+    if (hold && step.u.allFinite() && step.status != core::SolverStatus::kConverged) {
+      step.status = core::SolverStatus::kConverged;  // SLSQP's point inside the box
+      step.bounds = outcome.bounds;
+      step.unmet = step.residual.template lpNorm<Eigen::Infinity>() > options_.position_tolerance_m;
+    }
+    return step;
+  }
+
+  // The run ends at the step from t that found no controls: a limit, or no convergence.
+  void stop_at(const StepOutcome& step, double t, InverseResult& result) const {
+    result.status = step.status;
+    result.failure_time_s = t;
+    result.end_time_s = t;
+    if (result.status == core::SolverStatus::kSaturated) {
+      set_limit_failure(result, t, step.violated, step.violation, step.u(step.violated),
+                        model_.limits());
+    } else {
+      result.message = "no convergence at t = " + std::to_string(t) + " s: output residual " +
+                       std::to_string(step.residual.template lpNorm<Eigen::Infinity>()) +
+                       " after " + std::to_string(step.iterations) + " " + step.counted;
+    }
+  }
+
+  // The controls a held step kept on a bound of its box (or asked beyond it), over
+  // [t, t + delta_t].
   void record_step_hold(const StepOutcome& step, const core::Control& previous, double t,
                         const ControlBox& box) {
-    const auto& lim = model_.limits();
     for (int c = 0; c < core::kControlSize; ++c) {
-      if (step.bounds[c] == numerics::Bound::kFree) continue;
-      const bool upper = step.bounds[c] == numerics::Bound::kUpper;
-      const LimitKind kind = (upper ? box.hi(c) == lim.max(c) : box.lo(c) == lim.min(c))
-                                 ? LimitKind::kPosition
-                                 : LimitKind::kRate;
-      const double excess =
-          step.unconstrained_converged
-              ? demand_beyond(lim, c, kind, previous(c), step.unconstrained(c), options_.step_s)
-              : std::numeric_limits<double>::quiet_NaN();
-      saturations_.record(c, kind, HoldingProblem::kStep, t, t + options_.step_s, excess);
+      const double demand = step.unconstrained_converged ? step.unconstrained(c)
+                                                         : std::numeric_limits<double>::quiet_NaN();
+      const HeldLimit held = classify_held(model_.limits(), c, step.bounds[c], box.lo(c), box.hi(c),
+                                           previous(c), demand, options_.step_s);
+      if (held.held()) saturations_.record(c, held, HoldingProblem::kStep, t, t + options_.step_s);
     }
   }
 

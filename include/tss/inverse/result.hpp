@@ -1,12 +1,14 @@
 #pragma once
 // What an inverse simulation returns: status and message, the control histories, the
 // verifying forward simulation and its outcome, the initial trim, figures of merit, and the
-// cost split by phase. One type for every method and every model.
+// cost split by phase: what every method reports, with each method's own details beside it
+// (details: TssDetails or StepDetails). One type for every method and every model.
 #include <array>
 #include <cstdint>
 #include <functional>
 #include <limits>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "tss/core/solver_status.hpp"
@@ -75,6 +77,24 @@ struct RunMetrics {
   std::array<double, core::kControlSize> sign_changes_per_s{};
 };
 
+// What only the two-timescale method reports, beside the common result (as Drake keeps a
+// solver's details beside its MathematicalProgramResult): InverseResult::details.
+struct TssDetails {
+  bool drift_correction = true;  // the scheme: drift-corrected (default) or the paper's
+  std::vector<SlowRecord> slow;  // one per slow interval solved
+  // hold: slow intervals solved by the held problem (a control on a limit or not: the
+  // attitude-rate bound alone also counts).
+  int held_slow_intervals = 0;
+};
+
+// What only LO and the integration method report.
+struct StepDetails {
+  double look_ahead_s = 0.0;  // delta_tau: outputs matched this long after each step's start
+  bool slsqp_steps = false;   // each step minimised by SLSQP (solver.lo_solver), else Newton
+};
+
+using MethodDetails = std::variant<TssDetails, StepDetails>;
+
 // The verifying forward simulation's outcome: the flight itself is InverseResult::flown.
 struct Verification {
   bool ok = false;      // flown to end_time_s with finite states
@@ -91,9 +111,6 @@ struct InverseResult {
   // solver.saturation and, in hold mode, every span a control was held at a limit.
   SaturationMode saturation_mode = SaturationMode::kStop;
   std::vector<SaturationInterval> saturations;
-  // hold: slow intervals solved by the held problem (a control on a limit or not: the
-  // attitude-rate bound alone also counts).
-  int held_slow_intervals = 0;
   // hold: fast sub-intervals (tss) or steps (lo, integration) whose best point inside the box
   // still missed the tolerance with no control on a bound: a local minimum of the error inside
   // the limits, flown as the best found but not a saturation interval (none is recorded).
@@ -101,11 +118,9 @@ struct InverseResult {
   double end_time_s = 0.0;  // how far the controls were computed
 
   Method method = Method::kTss;
-  bool drift_correction = true;    // the scheme of the two-timescale method
   double fast_step_s = 0.0;        // delta_t of the control history
   model::TrimResult initial_trim;  // rigid-body part of the trimmed initial state
 
-  std::vector<SlowRecord> slow;
   CommandSpline commands;                       // C1 delta_C and attitude commands
   sim::PiecewiseConstantControl fast_controls;  // (delta_A, delta_B, ., delta_P) per delta_t
   // LO and integration: all four controls are piecewise constant in fast_controls and there
@@ -116,8 +131,26 @@ struct InverseResult {
   RunMetrics metrics;
   InverseStats stats;
 
+  // The method's own details: TssDetails for Method::kTss, StepDetails for LO and the
+  // integration method.
+  MethodDetails details;
+
   bool ok() const { return status == core::SolverStatus::kConverged && verification.ok; }
+  const TssDetails* tss() const { return std::get_if<TssDetails>(&details); }
+  TssDetails* tss() { return std::get_if<TssDetails>(&details); }
+  const StepDetails* steps() const { return std::get_if<StepDetails>(&details); }
 };
+
+// A run stopped by control `role` leaving its limits at t with `value`: the result's failed
+// control, limit kind and message, for every method. v: the violation where the solver
+// measured one (control -1 where only the control is known: reported against its range).
+inline void set_limit_failure(InverseResult& r, double t, int role, LimitViolation v, double value,
+                              const model::ControlLimits& limits) {
+  if (v.control < 0) v = {role, LimitKind::kPosition, 0.0};
+  r.failed_control = role;
+  r.failed_limit = v.kind;
+  r.message = limit_message(t, v, value, limits);
+}
 
 // Called by the solvers as simulated time advances: (time done, total time), in s.
 using ProgressCallback = std::function<void(double, double)>;

@@ -17,6 +17,7 @@
 
 #include "tss/core/state.hpp"
 #include "tss/model/control_limits.hpp"
+#include "tss/numerics/bound.hpp"
 
 namespace tss::inverse {
 
@@ -123,6 +124,42 @@ inline double demand_beyond(const model::ControlLimits& limits, int role, LimitK
   return std::max(0.0, std::abs(unconstrained - previous) / step_s - limits.rate_per_s(role));
 }
 
+// One control of a held solution (solver.saturation: hold) against its step's box: on which
+// side it is held, which limit that side is, and how far the unconstrained demand went past
+// it. The fast problem, the slow problem's collective and LO's steps classify through
+// classify_held, so the three agree on what counts as held and as which kind.
+struct HeldLimit {
+  numerics::Bound side = numerics::Bound::kFree;
+  LimitKind kind = LimitKind::kPosition;
+  // demand_beyond of the unconstrained solution; NaN where it had none.
+  double excess = std::numeric_limits<double>::quiet_NaN();
+  bool held() const { return side != numerics::Bound::kFree; }
+};
+
+// side_found: where the box solution put control `role` of the box [box_lo, box_hi] of one
+// step of step_s from `previous`; unconstrained: the unconstrained solution's value of it,
+// NaN where that problem had no solution. The rules:
+//  - a demand beyond the box is a hold even where the box solution is inside it (a braked
+//    or look-ahead solution can be);
+//  - a side of the box that is the control's range is its position limit, else its rate limit;
+//  - the excess is the demand's distance past that limit (demand_beyond), NaN if unknown.
+inline HeldLimit classify_held(const model::ControlLimits& limits, int role,
+                               numerics::Bound side_found, double box_lo, double box_hi,
+                               double previous, double unconstrained, double step_s) {
+  HeldLimit h;
+  h.side = side_found;
+  if (h.side == numerics::Bound::kFree) {
+    if (unconstrained > box_hi) h.side = numerics::Bound::kUpper;
+    if (unconstrained < box_lo) h.side = numerics::Bound::kLower;
+  }
+  const bool upper = h.side == numerics::Bound::kUpper;
+  const bool at_range = upper ? box_hi == limits.max(role) : box_lo == limits.min(role);
+  h.kind = at_range ? LimitKind::kPosition : LimitKind::kRate;
+  if (!std::isnan(unconstrained))
+    h.excess = demand_beyond(limits, role, h.kind, previous, unconstrained, step_s);
+  return h;
+}
+
 // The saturation intervals of a run, built as the solvers hold controls: a hold that starts
 // where an interval of the same control, kind and problem ends extends it.
 class SaturationLog {
@@ -145,6 +182,9 @@ class SaturationLog {
     s.end_s = t1;
     s.max_excess = excess;
     intervals_.push_back(s);
+  }
+  void record(int control, const HeldLimit& held, HoldingProblem problem, double t0, double t1) {
+    record(control, held.kind, problem, t0, t1, held.excess);
   }
   std::vector<SaturationInterval>& intervals() { return intervals_; }
 

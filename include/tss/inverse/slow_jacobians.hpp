@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "tss/inverse/command_spline.hpp"
+#include "tss/numerics/finite_difference.hpp"
 
 namespace tss::inverse {
 
@@ -25,17 +26,26 @@ class SlowJacobians {
   Eigen::Matrix<double, 6, 4> inequality = Eigen::Matrix<double, 6, 4>::Zero();
   bool valid = false;  // holds a finite-difference Jacobian (of this or an earlier interval)
 
-  // Forward differences at `at`: conditions(z) -> SlowConditionValues.
+  // Forward differences at `at`: conditions(z) -> SlowConditionValues, with the slow problem's
+  // step (kDifferenceStep: relative, as the unknowns differ in size: the collective in its
+  // native unit, the angles in rad).
+  static constexpr numerics::DifferenceStep kDifferenceStep{1e-7,
+                                                            numerics::DifferenceStep::kRelative};
   template <typename Conditions>
   void compute(Conditions&& conditions, const SlowConditionValues& at) {
-    for (int j = 0; j < 4; ++j) {
-      SlowControl zp = at.z;
-      const double h = 1e-7 * (1.0 + std::abs(at.z(j)));
-      zp(j) += h;
-      const SlowConditionValues p = conditions(zp);
-      equality.col(j) = (p.equalities - at.equalities) / h;
-      inequality.col(j) = (p.inequalities - at.inequalities) / h;
-    }
+    using Stacked = Eigen::Matrix<double, 10, 1>;  // (equalities, inequalities)
+    const auto stacked = [&](const SlowControl& z) {
+      const SlowConditionValues p = conditions(z);
+      Stacked v;
+      v << p.equalities, p.inequalities;
+      return v;
+    };
+    Stacked at_values;
+    at_values << at.equalities, at.inequalities;
+    const Eigen::Matrix<double, 10, 4> J =
+        numerics::difference_jacobian<10, 4>(stacked, at.z, at_values, kDifferenceStep);
+    equality = J.topRows<4>();
+    inequality = J.bottomRows<6>();
     valid = true;
   }
 

@@ -30,7 +30,13 @@ inline InverseResult failed_run(const SolveOptions& options, core::SolverStatus 
                                 std::string message) {
   InverseResult r;
   r.method = options.method;
-  r.drift_correction = options.tss.drift_correction;
+  if (options.method == Method::kTss) {
+    r.details = TssDetails{options.tss.drift_correction, {}, 0};
+  } else {
+    const LoOptions baseline = options.lo();
+    r.details =
+        StepDetails{baseline.delay_s, baseline.step_solver == LoOptions::StepSolver::kSlsqp};
+  }
   r.status = status;
   r.message = std::move(message);
   r.failure_time_s = 0.0;

@@ -13,7 +13,7 @@ namespace tss::inverse {
 inline const char* scheme_name(const InverseResult& r) {
   if (r.method == Method::kLo) return "look-ahead";
   if (r.method == Method::kIntegration) return "end of step";
-  return r.drift_correction ? "drift-corrected" : "paper";
+  return r.tss() && !r.tss()->drift_correction ? "paper" : "drift-corrected";
 }
 
 // "ok", or the status name of a run that is not ok.

@@ -55,7 +55,8 @@ class TssSolver {
   InverseResult solve(const State& x0, const core::Control& u0) {
     InverseResult result;
     result.method = Method::kTss;
-    result.drift_correction = options_.drift_correction;
+    TssDetails& details = result.details.emplace<TssDetails>();
+    details.drift_correction = options_.drift_correction;
     if (const auto problem = options_.problem()) {  // a caller of this class, not solve()
       result.status = core::SolverStatus::kInvalidInput;
       result.message = "invalid options: tss." + problem->text();
@@ -68,7 +69,7 @@ class TssSolver {
     result.commands = CommandSpline(0.0, options_.slow_step_s, z0);
     // Everything the loops append to is sized here: nothing allocates per interval.
     result.commands.reserve(static_cast<std::size_t>(intervals) + 2);
-    result.slow.reserve(intervals);
+    details.slow.reserve(intervals);
     result.fast_controls.reserve(static_cast<std::size_t>(intervals) * options_.fast_intervals + 1);
     x_end_ = x0;
     if (options_.verification_reuses_fast_flight()) {
@@ -85,7 +86,7 @@ class TssSolver {
     result.saturation_mode = options_.saturation;
     result.saturations = std::move(saturations_.intervals());
     saturations_ = SaturationLog();
-    result.held_slow_intervals = held_slow_intervals_;
+    details.held_slow_intervals = held_slow_intervals_;
     held_slow_intervals_ = 0;
     if (options_.verification_reuses_fast_flight()) {
       close_reused_flight(x_end_, result);
@@ -154,10 +155,10 @@ class TssSolver {
       const SlowSolution sol = slow.solve(start, slow_target(t0, start), guess);
       result.stats.slow.cpu_seconds += phase_seconds_now() - c0;
       result.stats.slow_evaluations += sol.iterations;
-      result.slow.push_back(
+      result.tss()->slow.push_back(
           {t0, sol.z, sol.fast_controls_bar, sol.position_residual_m, sol.iterations});
       z = sol.z;
-      record_slow_hold(sol, guess, t0);
+      record_slow_hold(sol, t0);
       return record_slow_failure(sol, t0, result);
     };
 
@@ -213,9 +214,9 @@ class TssSolver {
       const SlowStart start{des0.position, des0.velocity};
       const SlowSolution sol = slow.solve(start, slow_target(t0, start), z_prev);
       result.stats.slow_evaluations += sol.iterations;
-      result.slow.push_back(
+      result.tss()->slow.push_back(
           {t0, sol.z, sol.fast_controls_bar, sol.position_residual_m, sol.iterations});
-      record_slow_hold(sol, z_prev, t0);
+      record_slow_hold(sol, t0);
       if (!record_slow_failure(sol, t0, result)) break;
       solutions.push_back(sol.z);
       z_prev = sol.z;
@@ -274,11 +275,7 @@ class TssSolver {
         if (fr.violated_control >= 0) {
           const int role = fr.violated_control;
           const int idx = role == core::kDeltaA ? 0 : role == core::kDeltaB ? 1 : 2;
-          result.failed_control = role;
-          LimitViolation v = fr.violation;
-          if (v.control < 0) v = {role, LimitKind::kPosition, 0.0};  // Newton's last iterate
-          result.failed_limit = v.kind;
-          result.message = limit_message(tk, v, fr.fast_controls(idx), model_.limits());
+          set_limit_failure(result, tk, role, fr.violation, fr.fast_controls(idx), model_.limits());
         } else {
           result.message = "fast problem did not converge at t = " + std::to_string(tk) +
                            " s (attitude residual " + std::to_string(fr.residual_rad) + " rad)";
@@ -287,13 +284,8 @@ class TssSolver {
       }
       if (fr.held_unmet) ++result.unmet_held_steps;
       for (int j = 0; j < 3; ++j) {
-        if (fr.held[j] == numerics::Bound::kFree) continue;
-        const int role = kFastRoles[j];
-        const double excess = fr.unconstrained_converged
-                                  ? demand_beyond(model_.limits(), role, fr.held_kind[j], u_fast(j),
-                                                  fr.unconstrained(j), h)
-                                  : std::numeric_limits<double>::quiet_NaN();
-        saturations_.record(role, fr.held_kind[j], HoldingProblem::kFast, tk, tk + h, excess);
+        if (fr.held[j].held())
+          saturations_.record(kFastRoles[j], fr.held[j], HoldingProblem::kFast, tk, tk + h);
       }
       u_fast = fr.fast_controls;
       core::Control u;
@@ -328,20 +320,13 @@ class TssSolver {
   }
 
   // The controls a held slow interval kept at their limits, over [t0, t0 + Delta_t].
-  void record_slow_hold(const SlowSolution& sol, const SlowControl& previous, double t0) {
+  void record_slow_hold(const SlowSolution& sol, double t0) {
     if (sol.status != core::SolverStatus::kConverged) return;
     if (sol.solved_held) ++held_slow_intervals_;
     if (!sol.held()) return;
     const double dt = options_.slow_step_s;
-    if (sol.held_collective != numerics::Bound::kFree) {
-      const double excess =
-          std::isfinite(sol.unconstrained_z(0))
-              ? demand_beyond(model_.limits(), core::kDeltaC, sol.held_collective_kind, previous(0),
-                              sol.unconstrained_z(0), dt)
-              : std::numeric_limits<double>::quiet_NaN();
-      saturations_.record(core::kDeltaC, sol.held_collective_kind, HoldingProblem::kSlow, t0,
-                          t0 + dt, excess);
-    }
+    if (sol.held_collective.held())
+      saturations_.record(core::kDeltaC, sol.held_collective, HoldingProblem::kSlow, t0, t0 + dt);
     for (int j = 0; j < 3; ++j) {
       if (sol.held_quasi_steady[j] == numerics::Bound::kFree) continue;
       saturations_.record(kFastRoles[j], LimitKind::kPosition, HoldingProblem::kQuasiSteady, t0,
@@ -360,13 +345,8 @@ class TssSolver {
                            : role == core::kDeltaA ? sol.fast_controls_bar(0)
                            : role == core::kDeltaB ? sol.fast_controls_bar(1)
                                                    : sol.fast_controls_bar(2);
-      result.failed_control = role;
-      const LimitViolation v = sol.violation.control >= 0
-                                   ? sol.violation
-                                   : LimitViolation{role, LimitKind::kPosition, 0.0};
-      result.failed_limit = v.kind;
-      result.message = limit_message(t0, v, value, model_.limits()) +
-                       " (slow problem: the trajectory is not flyable within the control limits)";
+      set_limit_failure(result, t0, role, sol.violation, value, model_.limits());
+      result.message += " (slow problem: the trajectory is not flyable within the control limits)";
     } else {
       result.message = "slow problem did not converge at t = " + std::to_string(t0) +
                        " s: position residual " + std::to_string(sol.position_residual_m) + " m" +

@@ -17,12 +17,28 @@
 //     static std::string trim_speed_problem(const Source&, double trim_speed_mps,
 //                                           bool trim_speed_given, double initial_speed_mps,
 //                                           model::ConditionSelection);
+//     // What only this model knows about a converged trim (the trim report's extra
+//     // entries, by dotted path: "rotor.total_power_kW"), for each of its Models; may be empty.
+//     static std::vector<ReportValue> trim_details(const Model&, const model::StateOf<Model>&,
+//                                                  const core::Control&);
 //   };
 //
-// and one line in model_registry.hpp. The types below turn that list into the variants.
+// in its model's folder (include/tss/models/NAME/plugin.hpp), and one line in
+// tss/models/model_plugins.hpp. The types below turn that list into the variants.
+#include <string>
 #include <tuple>
 #include <type_traits>
 #include <variant>
+
+namespace tss::io {
+
+// One entry a plug-in adds to a report: its dotted path in the JSON object and its value.
+struct ReportValue {
+  std::string path;
+  double value = 0.0;
+};
+
+}  // namespace tss::io
 
 namespace tss::io::detail {
 
@@ -63,6 +79,23 @@ struct PluginOfSource<S, std::tuple<P, Rest...>> {
 };
 template <typename S>
 struct PluginOfSource<S, std::tuple<>> {
+  using type = void;
+};
+
+// The plug-in whose Models include M.
+template <typename M, typename Tuple>
+struct TupleHas;
+template <typename M, typename... T>
+struct TupleHas<M, std::tuple<T...>> : std::bool_constant<(std::is_same_v<M, T> || ...)> {};
+template <typename M, typename Plugins>
+struct PluginOfModel;
+template <typename M, typename P, typename... Rest>
+struct PluginOfModel<M, std::tuple<P, Rest...>> {
+  using type = std::conditional_t<TupleHas<M, typename P::Models>::value, P,
+                                  typename PluginOfModel<M, std::tuple<Rest...>>::type>;
+};
+template <typename M>
+struct PluginOfModel<M, std::tuple<>> {
   using type = void;
 };
 

@@ -8,14 +8,12 @@
 #include <vector>
 
 #include "tss/io/model_plugin.hpp"
-#include "tss/io/models/helisim.hpp"
-#include "tss/io/models/linear_aero.hpp"
 #include "tss/model/control_limits.hpp"
+#include "tss/models/model_plugins.hpp"
 
 namespace tss::io {
 
-// Every model plug-in (see model_plugin.hpp). A new model adds its plug-in here.
-using ModelPlugins = std::tuple<LinearAeroPlugin, HelisimPlugin>;
+// ModelPlugins, every model plug-in, is the list in tss/models/model_plugins.hpp.
 
 // Any model a plug-in builds, and any description a plug-in reads.
 using AnyModel = detail::PluginVariants<ModelPlugins>::Models;

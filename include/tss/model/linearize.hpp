@@ -7,6 +7,7 @@
 #include "tss/core/state.hpp"
 #include "tss/model/model_concept.hpp"
 #include "tss/numerics/eigenvalues.hpp"
+#include "tss/numerics/finite_difference.hpp"
 
 namespace tss::model {
 
@@ -23,20 +24,15 @@ BasicLinearization<Model::kStateSize> linearize(const Model& model, const StateO
                                                 const core::Control& u,
                                                 double relative_step = 1e-6) {
   BasicLinearization<Model::kStateSize> lin;
-  for (int j = 0; j < Model::kStateSize; ++j) {
-    const double h = relative_step * (1.0 + std::abs(x(j)));
-    StateOf<Model> xp = x, xm = x;
-    xp(j) += h;
-    xm(j) -= h;
-    lin.A.col(j) = (model.derivative(xp, u) - model.derivative(xm, u)) / (2.0 * h);
-  }
-  for (int j = 0; j < core::kControlSize; ++j) {
-    const double h = relative_step * (1.0 + std::abs(u(j)));
-    core::Control up = u, um = u;
-    up(j) += h;
-    um(j) -= h;
-    lin.B.col(j) = (model.derivative(x, up) - model.derivative(x, um)) / (2.0 * h);
-  }
+  const numerics::DifferenceStep step{relative_step, numerics::DifferenceStep::kRelative,
+                                      numerics::FiniteDifference::kCentral};
+  using Derivative = StateOf<Model>;
+  const Derivative sized = Derivative::Zero();  // central differences read only its size
+  lin.A = numerics::difference_jacobian<Model::kStateSize, Model::kStateSize>(
+      [&](const StateOf<Model>& xp) { return Derivative(model.derivative(xp, u)); }, x, sized,
+      step);
+  lin.B = numerics::difference_jacobian<Model::kStateSize, core::kControlSize>(
+      [&](const core::Control& up) { return Derivative(model.derivative(x, up)); }, u, sized, step);
   return lin;
 }
 

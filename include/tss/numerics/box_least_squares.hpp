@@ -13,15 +13,11 @@
 #include <array>
 #include <cmath>
 
+#include "tss/numerics/bound.hpp"
 #include "tss/numerics/box_linear_least_squares.hpp"
+#include "tss/numerics/finite_difference.hpp"
 
 namespace tss::numerics {
-
-// Where a variable ends up: free, or on its lower or upper bound.
-enum class Bound : signed char { kLower = -1, kFree = 0, kUpper = 1 };
-
-template <int N>
-using BoundSet = std::array<Bound, N>;
 
 // Exact minimiser of |J d + r|^2 subject to lo <= d <= hi (lo <= hi componentwise), by
 // trying every active set; compiled for the solvers' sizes (src/numerics/box_least_squares.cpp).
@@ -63,20 +59,6 @@ struct BoxGaussNewtonOutcome {
   int iterations = 0;
 };
 
-// The bounds x sits on (within a relative 1e-12 of the box).
-template <int N>
-BoundSet<N> bounds_at(const Eigen::Matrix<double, N, 1>& x, const Eigen::Matrix<double, N, 1>& lo,
-                      const Eigen::Matrix<double, N, 1>& hi) {
-  BoundSet<N> b{};
-  for (int i = 0; i < N; ++i) {
-    const double slack = 1e-12 * (1.0 + std::abs(lo(i)) + std::abs(hi(i)));
-    b[i] = x(i) <= lo(i) + slack   ? Bound::kLower
-           : x(i) >= hi(i) - slack ? Bound::kUpper
-                                   : Bound::kFree;
-  }
-  return b;
-}
-
 // residual(x, probe) -> Eigen::Matrix<double, M, 1>, as for solve_newton: probe is true for
 // the finite-difference evaluations, and the last call with probe == false is at the returned x.
 template <int M, int N, typename Residual>
@@ -100,15 +82,10 @@ BoxGaussNewtonOutcome<M, N> solve_box_gauss_newton(Residual&& residual,
       out.residual_met = true;
       break;
     }
-    Eigen::Matrix<double, M, N> J;
-    for (int j = 0; j < N; ++j) {
-      VectorN xp = x;
-      const double h = x(j) + settings.finite_difference_step <= hi(j)
-                           ? settings.finite_difference_step
-                           : -settings.finite_difference_step;
-      xp(j) += h;
-      J.col(j) = (residual(xp, true) - r) / h;
-    }
+    // Forward differences pointed into the box (backwards at the upper bound).
+    const Eigen::Matrix<double, M, N> J =
+        difference_jacobian<M, N>([&](const VectorN& xp) { return residual(xp, true); }, x, r,
+                                  DifferenceStep{settings.finite_difference_step}, &hi);
     const VectorN step = box_linear_least_squares<M, N>(J, r, lo - x, hi - x);
     if ((step.array().abs() <= settings.step_tolerance * (1.0 + x.array().abs())).all()) {
       out.stationary = true;

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "tss/core/solver_status.hpp"
+#include "tss/numerics/finite_difference.hpp"
 
 namespace tss::numerics {
 
@@ -18,12 +19,10 @@ enum class JacobianUpdate {
   kFresh,    // recomputed by finite differences at every iterate (textbook Newton)
   kFixed,    // the caller's Jacobian throughout (chord method); computed once if it has none
 };
-enum class FiniteDifference { kForward, kCentral };
-
 struct NewtonSettings {
   int max_iterations = 10;
   double tolerance = 1e-9;               // infinity norm of the residual
-  double finite_difference_step = 1e-6;  // on the unknowns
+  double finite_difference_step = 1e-6;  // on the unknowns, absolute (finite_difference.hpp)
   FiniteDifference difference = FiniteDifference::kForward;
   JacobianUpdate update = JacobianUpdate::kCarried;
   // Halve a step up to this many times until the residual's 2-norm decreases (0: full steps).
@@ -47,27 +46,17 @@ struct NewtonJacobian {
   bool valid = false;
 };
 
-// Forward- or central-difference Jacobian of residual at x (r0 = residual(x), for forward).
+// The Jacobian of residual at x (r0 = residual(x), for forward differences), by the library's
+// one difference rule with the settings' absolute step.
 template <int N, typename Residual>
 Eigen::Matrix<double, N, N> finite_difference_jacobian(Residual& residual,
                                                        const Eigen::Matrix<double, N, 1>& x,
                                                        const Eigen::Matrix<double, N, 1>& r0,
                                                        const NewtonSettings& settings) {
-  using Vector = Eigen::Matrix<double, N, 1>;
-  Eigen::Matrix<double, N, N> J;
-  const double h = settings.finite_difference_step;
-  for (int j = 0; j < N; ++j) {
-    Vector xp = x;
-    xp(j) += h;
-    if (settings.difference == FiniteDifference::kForward) {
-      J.col(j) = (residual(xp, true) - r0) / h;
-    } else {
-      Vector xm = x;
-      xm(j) -= h;
-      J.col(j) = (residual(xp, true) - residual(xm, true)) / (2.0 * h);
-    }
-  }
-  return J;
+  const DifferenceStep step{settings.finite_difference_step, DifferenceStep::kAbsolute,
+                            settings.difference};
+  return difference_jacobian<N, N>(
+      [&](const Eigen::Matrix<double, N, 1>& xp) { return residual(xp, true); }, x, r0, step);
 }
 
 // residual(x, probe) -> Eigen::Matrix<double, N, 1>. probe is true for the finite-difference

@@ -27,6 +27,17 @@ struct KindParameter {
   double typical_min = 0.0, typical_max = 0.0;
 };
 
+// A parameter's valid values as the docs' table and the Python package show them.
+inline std::string valid_text(const KindParameter& p) {
+  if (!p.choices.empty()) {
+    std::string words;
+    for (const auto& c : p.choices) words += (words.empty() ? "" : " | ") + c;
+    return words;
+  }
+  using R = KindParameter::Range;
+  return p.range == R::kPositive ? "> 0" : p.range == R::kNonNegative ? ">= 0" : "any";
+}
+
 // A kind's parameters as given (or defaulted), by key.
 class KindValues {
  public:

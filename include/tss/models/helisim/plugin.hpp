@@ -6,8 +6,11 @@
 #include <variant>
 #include <vector>
 
+#include "tss/core/units.hpp"
 #include "tss/io/helisim_file.hpp"
+#include "tss/io/model_plugin.hpp"
 #include "tss/model/flight_condition.hpp"
+#include "tss/models/helisim/compiled.hpp"
 #include "tss/models/helisim/helisim_model.hpp"
 
 namespace tss::io {
@@ -37,6 +40,23 @@ struct HelisimPlugin {
   static std::string trim_speed_problem(const Source&, double, bool, double,
                                         model::ConditionSelection) {
     return "";
+  }
+  // What only the nonlinear model knows about its trim: rotor power, inflow, flapping.
+  template <model::helisim::InflowKind K>
+  static std::vector<ReportValue> trim_details(
+      const model::helisim::HelisimModel<K>& m,
+      const model::StateOf<model::helisim::HelisimModel<K>>& x, const core::Control& u) {
+    const auto e = m.evaluate(x, u);
+    return {{"rotor.main_rotor_power_kW", e.main_rotor_power_W / 1000.0},
+            {"rotor.tail_rotor_power_kW", e.tail_rotor_power_W / 1000.0},
+            {"rotor.total_power_kW", (e.main_rotor_power_W + e.tail_rotor_power_W) / 1000.0},
+            {"rotor.thrust_coefficient", e.disc.C_T},
+            {"rotor.inflow_lambda_i0", e.disc.lambda_i0},
+            {"rotor.inflow_gradient_kx", e.disc.k_x},
+            {"rotor.tail_rotor_inflow_lambda_i", e.tail_rotor_lambda_i},
+            {"rotor.flapping_deg.beta_0", core::rad_to_deg(e.flapping_shaft(0))},
+            {"rotor.flapping_deg.beta_1c", core::rad_to_deg(e.flapping_shaft(1))},
+            {"rotor.flapping_deg.beta_1s", core::rad_to_deg(e.flapping_shaft(2))}};
   }
 };
 

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "tss/io/model_file.hpp"
+#include "tss/io/model_plugin.hpp"
+#include "tss/models/linear_aero/compiled.hpp"
 #include "tss/models/linear_aero/helicopter.hpp"
 #include "tss/models/linear_aero/linear_aero_model.hpp"
 
@@ -28,6 +30,12 @@ struct LinearAeroPlugin {
   static std::string trim_speed_problem(const Source& s, double trim_speed_mps,
                                         bool trim_speed_given, double initial_speed_mps,
                                         model::ConditionSelection selection);
+  // The linear model's trim has nothing beyond the common report.
+  static std::vector<ReportValue> trim_details(const model::LinearAeroModel&,
+                                               const model::StateOf<model::LinearAeroModel>&,
+                                               const core::Control&) {
+    return {};
+  }
 };
 
 }  // namespace tss::io
