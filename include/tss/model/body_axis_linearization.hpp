@@ -6,6 +6,7 @@
 #include "tss/core/rotation.hpp"
 #include "tss/model/padfield_table.hpp"
 #include "tss/model/rigid_body.hpp"
+#include "tss/numerics/finite_difference.hpp"
 
 namespace tss::model {
 
@@ -55,22 +56,18 @@ BodyAxisLinearization linearize_body_axes(const Model& model, const core::State&
       trim_state(core::kP), trim_state(core::kPhi), trim_state(core::kR);
   const double psi = trim_state(core::kPsi);
   BodyAxisLinearization lin;
-  for (int j = 0; j < kTableSize; ++j) {
-    BodyState8 yp = y0, ym = y0;
-    yp(j) += h;
-    ym(j) -= h;
-    lin.A.col(j) = (body_axis_derivative(model, yp, psi, trim_control) -
-                    body_axis_derivative(model, ym, psi, trim_control)) /
-                   (2.0 * h);
-  }
-  for (int role = 0; role < core::kControlSize; ++role) {
-    core::Control up = trim_control, um = trim_control;
-    up(role) += h;
-    um(role) -= h;
-    lin.B.col(kNativeOfRole[role]) =
-        (body_axis_derivative(model, y0, psi, up) - body_axis_derivative(model, y0, psi, um)) /
-        (2.0 * h);
-  }
+  const numerics::DifferenceStep step{h, numerics::DifferenceStep::kAbsolute,
+                                      numerics::FiniteDifference::kCentral};
+  const BodyState8 sized = BodyState8::Zero();  // central differences read only its size
+  lin.A = numerics::difference_jacobian<kTableSize, kTableSize>(
+      [&](const BodyState8& y) { return body_axis_derivative(model, y, psi, trim_control); }, y0,
+      sized, step);
+  const Eigen::Matrix<double, kTableSize, core::kControlSize> by_role =
+      numerics::difference_jacobian<kTableSize, core::kControlSize>(
+          [&](const core::Control& u) { return body_axis_derivative(model, y0, psi, u); },
+          trim_control, sized, step);
+  for (int role = 0; role < core::kControlSize; ++role)
+    lin.B.col(kNativeOfRole[role]) = by_role.col(role);
   return lin;
 }
 
