@@ -273,3 +273,32 @@ TEST(Cli, TrimAndRunInAnEnvironment) {
             std::string::npos)
       << error.output;
 }
+
+// Power through the command: a bob-up that runs out of power stops with exit 3 and says so in
+// the report; its CSV carries the power beside what is available, and a model without power
+// data keeps the columns it had.
+TEST(Cli, RunStopsOnThePowerLimit) {
+  const std::string examples = std::string(TSS_DATA) + "/../examples/environment/";
+  const CommandRun r =
+      run("'" + examples + "bob_up_power_limited.yaml' -o bob.csv --report r.json", "power_stop");
+  ASSERT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("power limit reached"), std::string::npos) << r.output;
+  std::ifstream report_file(r.dir / "r.json");
+  const auto report = nlohmann::json::parse(report_file);
+  EXPECT_EQ(report["saturated_limit"], "power");
+  EXPECT_EQ(report["saturated_control"], "delta_C");
+  EXPECT_LT(report["hq_metrics"]["power"]["smallest_power_margin"]["kW"].get<double>(), 0.0);
+  const Csv csv = read_csv(r.dir / "bob.csv");
+  ASSERT_TRUE(csv.columns.count("power_kW") && csv.columns.count("power_available_kW"));
+  EXPECT_FALSE(csv.columns.count("torque_limit_kNm"));  // the shipped file has no torque limit
+  EXPECT_GT(csv["power_kW"].back(), csv["power_available_kW"].back());
+  EXPECT_NEAR(csv["t"].back(), report["failure_time_s"].get<double>(), 1e-9);
+
+  const CommandRun lynx =
+      run("'" + examples +
+              "bob_up_power_limited.yaml' -o lynx.csv "
+              "--set model.builtin=lynx_nonlinear --set environment.altitude_m=0",
+          "power_none");
+  ASSERT_EQ(lynx.exit_code, 0) << lynx.output;
+  EXPECT_FALSE(read_csv(lynx.dir / "lynx.csv").columns.count("power_kW"));
+}

@@ -4,6 +4,10 @@
 // reaches a limit, a longer one does not).
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
 #include "mte_courses.hpp"
 #include "tss/io/agility.hpp"
 #include "tss/io/maneuver_file.hpp"
@@ -48,11 +52,41 @@ Flown fly(const std::string& kind, const std::string& model,
 
 class CourseOnBo105 : public ::testing::TestWithParam<std::tuple<std::string, const char*>> {};
 
+// The nonlinear Bo-105's file without its power section (no power limit): a model file in
+// the temporary directory.
+std::string bo105_nonlinear_without_power() {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "tss_bo105_nonlinear_no_power.yaml").string();
+  std::ifstream in(std::string(TSS_DATA) + "/models/bo105_nonlinear.yaml");
+  std::string text(std::istreambuf_iterator<char>(in), {});
+  text = text.substr(0, text.find("\npower:\n") + 1);
+  std::ofstream(path) << text;
+  return path;
+}
+
 // The shipped file of each course (its solver settings said and explained in it).
 TEST_P(CourseOnBo105, FliesWithinHalfAMetreInLimits) {
   const auto [kind, model] = GetParam();
+  const std::vector<io::Override> set = {{"model.builtin", model}};
+  if (kind == "ads33_vertical" && std::string(model) == "bo105_nonlinear") {
+    // The bob-up's 25 ft in 4 s asks the nonlinear Bo-105 for 632 kW at 2.0 s, 1 % more than
+    // the 626 kW its file assumes available: it stops there on power. docs/environment.md.
+    const Flown limited = fly_maneuver(io::load_maneuver_file(course_file(kind), set));
+    EXPECT_EQ(limited.flown.result.status, core::SolverStatus::kSaturated);
+    EXPECT_EQ(limited.flown.result.failed_limit, inverse::LimitKind::kPower);
+    EXPECT_FALSE(limited.assessment.feasible());
+    const auto& p = limited.flown.result.power;
+    EXPECT_LT(p.engine_power_W.back() / p.available_power_W.back(), 1.02);
+  }
+  // Without the power limit the bob-up flies, as the acceptance asks of the controls (the
+  // course file names only its model and kind).
+  const bool without_power = kind == "ads33_vertical" && std::string(model) == "bo105_nonlinear";
   const Flown f =
-      fly_maneuver(io::load_maneuver_file(course_file(kind), {{"model.builtin", model}}));
+      without_power
+          ? fly_maneuver(io::parse_maneuver("model: {file: '" + bo105_nonlinear_without_power() +
+                                                "'}\ntrajectory: {kind: " + kind + "}\n",
+                                            kind + ".yaml", ".", {}))
+          : fly_maneuver(io::load_maneuver_file(course_file(kind), set));
   const auto& r = f.flown.result;
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_LT(r.metrics.max_position_error_m, 0.5);

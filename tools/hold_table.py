@@ -28,7 +28,7 @@ ROWS = [
 def stop_cell(code, r):
     if code == 0:
         return "ok"
-    limit = " rate" if "rate-saturates" in r["message"] else ""
+    limit = "" if r.get("saturated_limit") in (None, "position") else f" {r['saturated_limit']}"
     return f"exit {code}, {r['saturated_control']}{limit} at {r['failure_time_s']:.2f} s"
 
 

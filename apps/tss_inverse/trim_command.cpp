@@ -49,6 +49,17 @@ int report_and_fly(const Model& m, const io::JsonReport& report, const TrimSetti
         r["flapping_deg"]["beta_0"].get<double>(), r["flapping_deg"]["beta_1c"].get<double>(),
         r["flapping_deg"]["beta_1s"].get<double>());
   }
+  if (j.contains("power")) {  // the model file's power section
+    const auto& p = j["power"];
+    std::printf("  engines   power %.1f kW, main-rotor torque %.2f kN m",
+                p["engine_power_kW"].get<double>(), p["main_rotor_torque_kNm"].get<double>());
+    if (p.contains("available_kW"))
+      std::printf(", available %.1f kW (margin %.1f kW)", p["available_kW"].get<double>(),
+                  p["margin_kW"].get<double>());
+    if (p.contains("torque_limit_kNm"))
+      std::printf(", torque limit %.2f kN m", p["torque_limit_kNm"].get<double>());
+    std::printf("\n");
+  }
   std::printf("  poles:");
   for (const auto& p : j["poles"])
     std::printf(" %.4f%+.4fi", p[0].get<double>(), p[1].get<double>());

@@ -26,6 +26,43 @@ struct Tally {
   }
 };
 
+// With the model file's power section: the engines' power (induced-power factor and
+// transmission losses, models/helisim/power.hpp) beside the flight test at its speeds.
+// With the model file's power section: the engines' power (induced-power factor and
+// transmission losses, models/helisim/power.hpp) beside the flight test at its speeds.
+template <typename Model>
+void print_power(const Model& m, const std::vector<analysis::TrimCurve>& curves,
+                 const std::vector<analysis::TrimPointCheck>& ideal) {
+  if (!m.configuration().power) return;
+  constexpr double kTarget = 0.15;  // the "within about 15 %"
+  const auto engines = analysis::compare_trim<Model>(
+      m, curves, [&](const model::StateOf<Model>& x, const core::Control& u) {
+        return m.power_demand(x, u, nullptr)->engine_power_W / 1000.0;
+      });
+  std::printf("### Power beside the flight test\n\n");
+  std::printf(
+      "| speed (kt) | flight test (kW) | rotors, ideal (kW) | engines (kW) | engines / test "
+      "| within 15 %% |\n");
+  std::printf("|---:|---:|---:|---:|---:|:---:|\n");
+  int met = 0, total = 0;
+  for (std::size_t i = 0; i < engines.size() && i < ideal.size(); ++i) {
+    const auto& c = engines[i];
+    if (c.quantity != "power" || !c.converged) continue;
+    const double ratio = c.model / c.published;
+    const bool within = std::abs(ratio - 1.0) <= kTarget;
+    met += within;
+    ++total;
+    std::printf("| %.1f | %.1f | %.1f | %.1f | %.0f%% | %s |\n", c.speed_kt, c.published,
+                ideal[i].model, c.model, 100.0 * ratio, within ? "yes" : "**no**");
+  }
+  const auto& p = *m.configuration().power;
+  std::printf(
+      "\n%d of %d points within 15 %%. Engines: (1 + %.2f) (P_mr + (%.2f - 1) P_i) + (1 + %.2f) "
+      "P_tr (the model file's power section).\n\n",
+      met, total, p.main_rotor_transmission_loss, p.induced_power_factor,
+      p.tail_rotor_transmission_loss);
+}
+
 template <typename Model>
 void print_trim(const Model& m, const std::vector<analysis::TrimCurve>& curves, Tally& tally) {
   const auto checks = analysis::compare_trim<Model>(
@@ -51,6 +88,7 @@ void print_trim(const Model& m, const std::vector<analysis::TrimCurve>& curves, 
   std::printf(
       "\nAngles in deg, power in kW (model: main + tail rotor, ideal; no transmission "
       "losses).\n\n");
+  print_power(m, curves, checks);
 }
 
 template <typename Model>

@@ -105,3 +105,26 @@ fin:
   incidence_rad: 0.08116            # sign: see header
   max_lift_coefficient: 2.0
   position_m: [-5.4963, 0.0, -0.86] # l_fn = 5.416; height: HEROES
+power:
+  # What the engines deliver beyond the rotors' ideal aerodynamic power, and what they can
+  # deliver (include/tss/models/helisim/power.hpp). Accounting only: the rotor torque the
+  # airframe feels is unchanged, so trims, derivatives and flights are as without it.
+  # ASSUMED (a typical value, not a Bo-105 measurement): kappa = 1.15, the induced-power
+  # factor Leishman (Principles of Helicopter Aerodynamics, 2nd ed., 2006, Ch. 3) gives as
+  # typical of real rotors in hover; applied at every speed.
+  induced_power_factor: 1.15
+  # Source: data/sources/helisim-configuration.yaml, bo105.transmission (etaTmr 0.12, etaTtr
+  # 0.07, marked there "HEROES assumption, not Padfield"). ASSUMED form: a fraction of each
+  # rotor's power, P_engines = (1 + eta_mr) P_mr + (1 + eta_tr) P_tr.
+  transmission_loss: {main_rotor: 0.12, tail_rotor: 0.07}
+  available:
+    # ASSUMED from secondary sources (no primary source is in this repository): two Allison
+    # 250-C20B at their 313 kW (420 shp) take-off rating each. The type certificate data
+    # sheet (EASA.R.011) and the flight manual's transmission limits were not transcribed,
+    # so no transmission torque limit is set (torque_limit_kNm) and the engines' rating is
+    # the only limit: it is likely optimistic at sea level, where the Bo-105's transmission,
+    # not its engines, limits it.
+    sea_level_power_kW: 626.0
+    # ASSUMED: power available proportional to the density ratio (sigma^1), the usual
+    # first estimate of a turboshaft's lapse with altitude and temperature.
+    density_ratio_exponent: 1.0

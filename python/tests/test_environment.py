@@ -57,3 +57,20 @@ def test_bad_environment_is_a_located_error():
         tss_inverse.trim("bo105_nonlinear", 0.0, environment={"altitude_m": -3000})
     with pytest.raises(ValueError, match="a linear model is a table of sea-level derivatives"):
         tss_inverse.trim("bo105", 30.0, environment={"altitude_m": 2000})
+
+
+def test_trim_reports_power_against_the_power_available_hot_and_high():
+    """The nonlinear Bo-105's power section: available power is the 626 kW sea-level rating
+    times the ISA density ratio (computed here from the standard's formulas, not the
+    library's), and the margin is what is left after the engines' power."""
+    altitude_m, offset_K = 2500.0, 20.0
+    t_std = 288.15 - 0.0065 * altitude_m
+    p_ratio = (t_std / 288.15) ** (9.80665 / (0.0065 * 8314.32 / 28.9644))
+    sigma = p_ratio * 288.15 / (t_std + offset_K)
+    r = tss_inverse.trim("bo105_nonlinear", 0.0,
+                         environment={"altitude_m": altitude_m, "temperature_offset_K": offset_K})
+    power = r["power"]
+    assert power["available_kW"] == pytest.approx(626.0 * sigma, rel=1e-6)
+    assert power["margin_kW"] == pytest.approx(power["available_kW"] - power["engine_power_kW"])
+    assert 0.0 < power["margin_kW"] < 30.0  # the hover just fits (docs/environment.md)
+    assert "power" not in tss_inverse.trim("puma_nonlinear", 0.0)  # no power data

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
+#include <utility>
 
 #include "control_limits_field.hpp"
 #include "text_file.hpp"
@@ -87,14 +88,55 @@ void read_surface(const SectionReader& s, model::helisim::SurfaceData& surface) 
   surface.position_B_m = s.position("position_m");
 }
 
+// A mapping below a section ("power.available"), its keys checked.
+SectionReader subsection(const SectionReader& parent, const char* key,
+                         std::initializer_list<const char*> keys) {
+  const std::string name = parent.field(key);
+  const YAML::Node node = parent.at(key);
+  if (!node.IsMap()) parent.r.fail(node, name + ": expected a mapping");
+  parent.r.reject_unknown_keys(node, keys, name);
+  return SectionReader{parent.r, node, name};
+}
+
+// The optional power section (models/helisim/power.hpp): kW and kN m in the file.
+model::helisim::PowerData read_power(const detail::FieldReader& r, const YAML::Node& root) {
+  const SectionReader p =
+      section(r, root, "power", {"induced_power_factor", "transmission_loss", "available"});
+  model::helisim::PowerData power;
+  power.induced_power_factor = p.number("induced_power_factor");
+  if (power.induced_power_factor < 1.0)
+    r.fail(p.node["induced_power_factor"],
+           "power.induced_power_factor: must be at least 1 (ideal momentum theory), got " +
+               p.node["induced_power_factor"].Scalar());
+  const SectionReader loss = subsection(p, "transmission_loss", {"main_rotor", "tail_rotor"});
+  for (const auto& [key, eta] : {std::pair{"main_rotor", &power.main_rotor_transmission_loss},
+                                 std::pair{"tail_rotor", &power.tail_rotor_transmission_loss}}) {
+    *eta = loss.non_negative(key);
+    if (*eta >= 1.0)
+      r.fail(loss.node[key], loss.field(key) + ": a fraction of the rotor's power, below 1, got " +
+                                 loss.node[key].Scalar());
+  }
+  if (p.node["available"]) {
+    const SectionReader a = subsection(
+        p, "available", {"sea_level_power_kW", "density_ratio_exponent", "torque_limit_kNm"});
+    model::helisim::PowerAvailableData av;
+    av.sea_level_power_W = 1000.0 * a.positive("sea_level_power_kW");
+    av.density_ratio_exponent = a.non_negative("density_ratio_exponent");
+    if (a.node["torque_limit_kNm"]) av.torque_limit_Nm = 1000.0 * a.positive("torque_limit_kNm");
+    power.available = av;
+  }
+  return power;
+}
+
 HelisimFile parse_document(const std::string& yaml_text, const std::string& file_label) {
   const detail::FieldReader r{file_label};
   const YAML::Node root = detail::load_document(yaml_text, file_label);
-  r.reject_unknown_keys(root,
-                        {"name", "source", "model", "gravity_mps2", "air_density_kgpm3", "mass_kg",
-                         "inertia_kgm2", "control_limits_deg", "control_rate_limits_deg_s",
-                         "inflow", "main_rotor", "tail_rotor", "fuselage", "tailplane", "fin"},
-                        "");
+  r.reject_unknown_keys(
+      root,
+      {"name", "source", "model", "gravity_mps2", "air_density_kgpm3", "mass_kg", "inertia_kgm2",
+       "control_limits_deg", "control_rate_limits_deg_s", "inflow", "main_rotor", "tail_rotor",
+       "fuselage", "tailplane", "fin", "power"},
+      "");
   const YAML::Node kind = r.require(root, "model", "model");
   if (kind.Scalar() != "helisim")
     r.fail(kind, "model: expected 'helisim', got '" + kind.Scalar() + "'");
@@ -179,6 +221,8 @@ HelisimFile parse_document(const std::string& yaml_text, const std::string& file
       "area_m2", "lift_slope_per_rad", "incidence_rad", "max_lift_coefficient", "position_m"};
   read_surface(section(r, root, "tailplane", surface_keys), c.tailplane);
   read_surface(section(r, root, "fin", surface_keys), c.fin);
+
+  if (root["power"]) c.power = read_power(r, root);
 
   if (std::string why; !c.is_valid(&why)) r.fail(root, why);  // cannot happen after the checks
   return file;

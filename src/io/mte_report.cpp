@@ -95,6 +95,20 @@ nlohmann::json detail::hq_object(const mte::HqMetrics& m) {
   j["control_quickness"] = control;
   j["control_margins"] = margins;
   j["rms_control_rate_fraction_per_s"] = rms;
+  if (m.power) {
+    // kW and kN m; null where the model has no such limit.
+    auto extreme = [](const mte::Extreme& e, const char* key) {
+      const bool known = std::isfinite(e.value);
+      return nlohmann::json{{key, known ? nlohmann::json(e.value / 1000.0) : nlohmann::json()},
+                            {"time_s", known ? nlohmann::json(e.time_s) : nlohmann::json()}};
+    };
+    const mte::PowerMetrics& p = *m.power;
+    j["power"] = {{"peak_engine_power", extreme(p.peak_engine_power_W, "kW")},
+                  {"peak_main_rotor_power", extreme(p.peak_main_rotor_power_W, "kW")},
+                  {"peak_main_rotor_torque", extreme(p.peak_main_rotor_torque_Nm, "kNm")},
+                  {"smallest_power_margin", extreme(p.smallest_power_margin_W, "kW")},
+                  {"smallest_torque_margin", extreme(p.smallest_torque_margin_Nm, "kNm")}};
+  }
   return j;
 }
 
@@ -117,7 +131,10 @@ std::optional<mte::MteAssessment> assess_mte(const RunDescription& run) {
 }
 
 mte::HqMetrics hq_metrics_of(const RunDescription& run) {
-  return mte::hq_metrics(run.result->flown, *run.limits);
+  mte::HqMetrics m = mte::hq_metrics(run.result->flown, *run.limits);
+  if (!run.result->power.empty())
+    m.power = mte::power_metrics(run.result->flown.time_s, run.result->power);
+  return m;
 }
 
 std::string mte_json(const mte::MteAssessment& a) { return detail::mte_object(a).dump(2); }
@@ -173,6 +190,13 @@ std::string mte_markdown(const RunDescription& run) {
         << (h.margin[i].at_upper ? "upper" : "lower") << ") | " << fixed(h.margin[i].time_s, 2)
         << " s | " << (h.margin[i].meets_rule ? "kept" : "not kept") << " | "
         << fixed(h.rms_rate[i], 4) << " | " << fixed(q, 2) << " |\n";
+  }
+  if (h.power) {
+    const mte::PowerMetrics& p = *h.power;
+    out << "\nPeak engine power " << fixed(p.peak_engine_power_W.value / 1000.0, 1)
+        << " kW at t = " << fixed(p.peak_engine_power_W.time_s, 2) << " s (main-rotor torque peak "
+        << fixed(p.peak_main_rotor_torque_Nm.value / 1000.0, 2) << " kN m); smallest power margin "
+        << fixed(p.smallest_power_margin_W.value / 1000.0, 1) << " kW.\n";
   }
   out << "\n| axis | attitude changes | largest change (deg) | max quickness (1/s) |\n"
       << "|---|---:|---:|---:|\n";

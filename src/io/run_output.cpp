@@ -67,6 +67,20 @@ nlohmann::json environment_object(const env::Environment& e,
   return j;
 }
 
+// The unit of a saturation interval's max_excess.
+const char* excess_unit(inverse::LimitKind kind) {
+  switch (kind) {
+    case inverse::LimitKind::kPosition:
+      return "native unit (rad)";
+    case inverse::LimitKind::kRate:
+      return "native unit per s (rad/s)";
+    case inverse::LimitKind::kPower:
+    case inverse::LimitKind::kTorque:  // the collective past the limit's ceiling
+      return "native unit (rad) of the collective";
+  }
+  return "";
+}
+
 }  // namespace
 
 RunTable run_table(const RunDescription& run) {
@@ -108,6 +122,24 @@ RunTable run_table(const RunDescription& run) {
   if (air.get()) {
     for (const char* name : {"airspeed_mps", "wind_N_mps", "wind_E_mps", "wind_D_mps"})
       column(name, kPlain);
+  }
+
+  // Models with power data: what the engines delivered, and (where the model has the limit)
+  // what they could, with the margin. Other models keep the columns above.
+  const inverse::PowerHistory& power = r.power;
+  const bool power_limited = !power.empty() && std::isfinite(power.available_power_W.front());
+  const bool torque_limited = !power.empty() && std::isfinite(power.torque_limit_Nm.front());
+  if (!power.empty()) {
+    column("power_kW", kPlain);
+    if (power_limited) {
+      column("power_available_kW", kPlain);
+      column("power_margin_kW", kPlain);
+    }
+    column("main_rotor_torque_kNm", kPlain);
+    if (torque_limited) {
+      column("torque_limit_kNm", kPlain);
+      column("torque_margin_kNm", kPlain);
+    }
   }
 
   table.values.reserve(r.flown.time_s.size() * table.columns.size());
@@ -152,6 +184,18 @@ RunTable run_table(const RunDescription& run) {
     if (air.get()) {
       add((velocity_I(x) - wind).norm());
       for (int i = 0; i < 3; ++i) add(wind(i));
+    }
+    if (!power.empty()) {
+      add(power.engine_power_W[k] / 1000.0);
+      if (power_limited) {
+        add(power.available_power_W[k] / 1000.0);
+        add((power.available_power_W[k] - power.engine_power_W[k]) / 1000.0);
+      }
+      add(power.main_rotor_torque_Nm[k] / 1000.0);
+      if (torque_limited) {
+        add(power.torque_limit_Nm[k] / 1000.0);
+        add((power.torque_limit_Nm[k] - power.main_rotor_torque_Nm[k]) / 1000.0);
+      }
     }
   }
   return table;
@@ -216,9 +260,7 @@ std::string report_json(const RunDescription& run) {
                          {"start_s", sat.start_s},
                          {"end_s", sat.end_s},
                          {"max_excess", number_or_null(sat.max_excess)},
-                         {"max_excess_unit", sat.kind == inverse::LimitKind::kPosition
-                                                 ? "native unit (rad)"
-                                                 : "native unit per s (rad/s)"},
+                         {"max_excess_unit", excess_unit(sat.kind)},
                          {"max_position_error_during_m", sat.max_error_during_m},
                          {"max_position_error_after_m", sat.max_error_after_m}});
   }

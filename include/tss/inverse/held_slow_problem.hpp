@@ -19,6 +19,7 @@
 
 #include "tss/core/solver_status.hpp"
 #include "tss/inverse/options.hpp"
+#include "tss/inverse/power_limit.hpp"
 #include "tss/inverse/saturation.hpp"
 #include "tss/inverse/slow_conditions.hpp"
 #include "tss/inverse/slow_solution.hpp"
@@ -52,8 +53,9 @@ class HeldSlowProblem final : private numerics::SlsqpProblem {
   // After the square problem of the same interval (conditions already begun): its solution,
   // the target, and the previous interval's z (the rate limits' and attitude-rate bound's
   // reference).
+  // ceiling: the power limit's collective ceiling (power_limit.hpp), infinite without one.
   SlowSolution solve(const SlowSolution& square, const SlowTarget& target,
-                     const SlowControl& z_guess) {
+                     const SlowControl& z_guess, const CollectiveCeiling& ceiling = {}) {
     target_ = target;
     const auto& lim = conditions_.limits();
     const double tilt = options_.max_tilt_rad, heading = options_.max_heading_change_rad;
@@ -66,7 +68,9 @@ class HeldSlowProblem final : private numerics::SlsqpProblem {
     const double lower[4] = {box.lo(core::kDeltaC), std::max(-tilt, z_guess(1) - turn),
                              std::max(-tilt, z_guess(2) - turn),
                              z_guess(3) - std::min(heading, turn)};
-    const double upper[4] = {box.hi(core::kDeltaC), std::min(tilt, z_guess(1) + turn),
+    double collective_hi = box.hi(core::kDeltaC);
+    const bool power_bound = cap_collective(box.lo(core::kDeltaC), collective_hi, ceiling);
+    const double upper[4] = {collective_hi, std::min(tilt, z_guess(1) + turn),
                              std::min(tilt, z_guess(2) + turn),
                              z_guess(3) + std::min(heading, turn)};
     slsqp_.set_bounds(lower, upper);
@@ -90,6 +94,8 @@ class HeldSlowProblem final : private numerics::SlsqpProblem {
     if (sol.z(0) >= upper[0] - kOnBoundSlack) side = numerics::Bound::kUpper;
     sol.held_collective = classify_held(lim, core::kDeltaC, side, lower[0], upper[0], z_guess(0),
                                         sol.unconstrained_z(0), options_.slow_step_s);
+    if (power_bound)
+      mark_power_hold(sol.held_collective, ceiling, upper[0], sol.unconstrained_z(0));
     const Eigen::Matrix<double, 6, 1> g =
         conditions_.fast_limit_values(c.prediction.fast_controls_bar);
     for (int k = 0; k < 3; ++k) {

@@ -14,12 +14,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
 
 #include "tss/inverse/lo_slsqp_step.hpp"
 #include "tss/inverse/options.hpp"
+#include "tss/inverse/power_limit.hpp"
 #include "tss/inverse/result.hpp"
 #include "tss/inverse/verification.hpp"
 #include "tss/model/model_concept.hpp"
@@ -110,12 +112,16 @@ class LoSolver {
       const core::Vector3<double> target_position = desired_.at(t_target).position;
       const LookAheadTarget target{target_position, constraint_.target_rad(t_target), t,
                                    f.wind_I_mps(t_target, target_position)};
-      const ControlBox box = step_box(model_.limits(), u, options_.step_s);
+      ControlBox box = step_box(model_.limits(), u, options_.step_s);
+      // hold, with a power limit: the collective no higher than the power allows here.
+      const CollectiveCeiling ceiling = power_ceiling(t, x, u);
+      const bool power_bound =
+          cap_collective(box.lo(core::kDeltaC), box.hi(core::kDeltaC), ceiling);
       const StepOutcome step = slsqp ? step_by_slsqp(*slsqp, x, target, u, box, result.stats)
                                      : step_by_newton(f, x, target, u, k > 0 ? &u_before : nullptr,
                                                       box, jacobian, result.stats);
       if (step.status == core::SolverStatus::kConverged) {
-        record_step_hold(step, u, t, box);
+        record_step_hold(step, u, t, box, power_bound ? &ceiling : nullptr);
         const bool on_a_bound =
             std::any_of(step.bounds.begin(), step.bounds.end(),
                         [](numerics::Bound b) { return b != numerics::Bound::kFree; });
@@ -133,7 +139,8 @@ class LoSolver {
       if (progress_) progress_(result.end_time_s, desired_.duration_s());
     }
     result.stats.slow.cpu_seconds = phase_seconds_now() - c0;
-    result.stats.slow.rhs_evaluations = f.evaluations();
+    result.stats.slow.rhs_evaluations = f.evaluations() + power_evaluations_;
+    power_evaluations_ = 0;
     result.saturation_mode = options_.saturation;
     result.saturations = std::move(saturations_.intervals());
     saturations_ = SaturationLog();
@@ -180,8 +187,11 @@ class LoSolver {
     const auto outcome = numerics::solve_newton<4>(residual, start, settings,
                                                    carry_over ? jacobian : this_step_only);
     stats.newton_iterations += outcome.iterations;
-    const LimitViolation v =
+    LimitViolation v =
         first_limit_violation(model_.limits(), u, options_.step_s, outcome.x, kAllControls);
+    // hold: a collective above a box capped by the power's ceiling is held too.
+    if (v.control < 0 && outcome.x(core::kDeltaC) > box.hi(core::kDeltaC) + model::kLimitTolerance)
+      v = {core::kDeltaC, LimitKind::kPower, outcome.x(core::kDeltaC) - box.hi(core::kDeltaC)};
     StepOutcome step = StepOutcome::found(outcome.status, outcome.x, outcome.residual,
                                           outcome.iterations, "Newton iterations");
     step.violated = v.control;
@@ -254,15 +264,30 @@ class LoSolver {
 
   // The controls a held step kept on a bound of its box (or asked beyond it), over
   // [t, t + delta_t].
+  // ceiling: the power's ceiling where it capped the collective's box, else null.
   void record_step_hold(const StepOutcome& step, const core::Control& previous, double t,
-                        const ControlBox& box) {
+                        const ControlBox& box, const CollectiveCeiling* ceiling) {
     for (int c = 0; c < core::kControlSize; ++c) {
       const double demand = step.unconstrained_converged ? step.unconstrained(c)
                                                          : std::numeric_limits<double>::quiet_NaN();
-      const HeldLimit held = classify_held(model_.limits(), c, step.bounds[c], box.lo(c), box.hi(c),
-                                           previous(c), demand, options_.step_s);
+      HeldLimit held = classify_held(model_.limits(), c, step.bounds[c], box.lo(c), box.hi(c),
+                                     previous(c), demand, options_.step_s);
+      if (c == core::kDeltaC && ceiling) mark_power_hold(held, *ceiling, box.hi(c), demand);
       if (held.held()) saturations_.record(c, held, HoldingProblem::kStep, t, t + options_.step_s);
     }
+  }
+
+  // hold, with a model that has a power limit: the largest collective the power and torque
+  // limits allow at the step's start (its state, the other controls held), or none.
+  CollectiveCeiling power_ceiling(double t, const State& x, const core::Control& u) {
+    if (options_.saturation != SaturationMode::kHold || !has_power_) return {};
+    std::optional<env::LocalAir> local;
+    if (air_) local = air_->at(t, core::position_I(x));
+    const auto& lim = model_.limits();
+    const CollectiveCeiling c = collective_ceiling(model_, x, u, local ? &*local : nullptr,
+                                                   lim.min(core::kDeltaC), lim.max(core::kDeltaC));
+    power_evaluations_ += static_cast<std::uint64_t>(c.evaluations);
+    return c;
   }
 
   const Model& model_;
@@ -273,6 +298,8 @@ class LoSolver {
   ProgressCallback progress_;
   const env::AirField* air_ = nullptr;
   SaturationLog saturations_;
+  bool has_power_ = model::has_power(model_);  // the model has power data
+  std::uint64_t power_evaluations_ = 0;        // hold: the collective ceilings' evaluations
 };
 
 }  // namespace tss::inverse

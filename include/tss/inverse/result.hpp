@@ -3,6 +3,7 @@
 // verifying forward simulation and its outcome, the initial trim, figures of merit, and the
 // cost split by phase: what every method reports, with each method's own details beside it
 // (details: TssDetails or StepDetails). One type for every method and every model.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -102,6 +103,28 @@ struct Verification {
   sim::Integrator integrator = sim::Integrator::kRk4;
 };
 
+// Models with power data (model/power_support.hpp): per sample of the verifying flight, what
+// the engines delivered and could deliver there (inverse/power_limit.hpp). Empty otherwise.
+struct PowerHistory {
+  std::vector<double> engine_power_W, available_power_W;      // at the engines
+  std::vector<double> main_rotor_torque_Nm, torque_limit_Nm;  // at the main-rotor mast
+  std::vector<double> main_rotor_power_W;
+  bool empty() const { return engine_power_W.empty(); }
+  std::size_t size() const { return engine_power_W.size(); }
+  void reserve(std::size_t n) {
+    for (auto* v : columns()) v->reserve(n);
+  }
+  void truncate(std::size_t n) {  // the first n samples (a run stopped at one of them)
+    for (auto* v : columns()) v->resize(std::min(n, v->size()));
+  }
+
+ private:
+  std::array<std::vector<double>*, 5> columns() {
+    return {&engine_power_W, &available_power_W, &main_rotor_torque_Nm, &torque_limit_Nm,
+            &main_rotor_power_W};
+  }
+};
+
 struct InverseResult {
   core::SolverStatus status = core::SolverStatus::kConverged;
   std::string message;
@@ -127,6 +150,7 @@ struct InverseResult {
   // are no attitude commands.
   bool controls_piecewise_constant = false;
   sim::Trajectory flown;  // verifying forward simulation
+  PowerHistory power;     // along `flown`, for models with power data
   Verification verification;
   RunMetrics metrics;
   InverseStats stats;

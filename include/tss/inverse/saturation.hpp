@@ -22,13 +22,25 @@
 namespace tss::inverse {
 
 enum class SaturationMode { kStop, kHold };
-enum class LimitKind { kPosition, kRate };
+// A control's position or rate limit, or (models with power data, inverse/power_limit.hpp)
+// the power available or the transmission's torque, which the collective runs into.
+enum class LimitKind { kPosition, kRate, kPower, kTorque };
 
 inline const char* to_string(SaturationMode m) {
   return m == SaturationMode::kStop ? "stop" : "hold";
 }
 inline const char* to_string(LimitKind k) {
-  return k == LimitKind::kPosition ? "position" : "rate";
+  switch (k) {
+    case LimitKind::kPosition:
+      return "position";
+    case LimitKind::kRate:
+      return "rate";
+    case LimitKind::kPower:
+      return "power";
+    case LimitKind::kTorque:
+      return "torque";
+  }
+  return "?";
 }
 
 // Which problem held the control: the slow problem (the collective it commands, or the

@@ -15,6 +15,7 @@
 #include "tss/core/solver_status.hpp"
 #include "tss/inverse/held_slow_problem.hpp"
 #include "tss/inverse/options.hpp"
+#include "tss/inverse/power_limit.hpp"
 #include "tss/inverse/saturation.hpp"
 #include "tss/inverse/slow_conditions.hpp"
 #include "tss/inverse/slow_solution.hpp"
@@ -44,7 +45,9 @@ class SlowProblem {
   // Solves one interval from `start` so that R(t0 + Delta_t) = target.position_I; z_guess
   // warm-starts and is the previous interval's solution, which the collective's rate limit is
   // measured from. The target's velocities and horizon point are hold mode's objective only.
-  SlowSolution solve(const SlowStart& start, const SlowTarget& target, const SlowControl& z_guess) {
+  // hold: the collective stays at or below `ceiling` too (the power limit, power_limit.hpp).
+  SlowSolution solve(const SlowStart& start, const SlowTarget& target, const SlowControl& z_guess,
+                     const CollectiveCeiling& ceiling = {}) {
     SlowSolution sol = square_.solve(start, target.position_I, target.extra_rad, z_guess);
     const auto& lim = conditions_.limits();
     if (sol.status == core::SolverStatus::kConverged && lim.has_rate_limit(core::kDeltaC)) {
@@ -66,9 +69,11 @@ class SlowProblem {
     const double turn = options_.hold.attitude_rate_rad_s * options_.slow_step_s;
     const bool tilts_too_fast = std::abs(sol.z(1) - z_guess(1)) > turn + kAttitudeRateSlack ||
                                 std::abs(sol.z(2) - z_guess(2)) > turn + kAttitudeRateSlack;
-    if (sol.status == core::SolverStatus::kConverged && !tilts_too_fast) return sol;
+    const bool over_ceiling = sol.z(0) > ceiling.value_rad + model::kLimitTolerance;
+    if (sol.status == core::SolverStatus::kConverged && !tilts_too_fast && !over_ceiling)
+      return sol;
     if (!held_) held_.emplace(conditions_, options_);  // its optimizer only once needed
-    return held_->solve(sol, target, z_guess);
+    return held_->solve(sol, target, z_guess, ceiling);
   }
 
   // The conditions of one interval at z, as the solver sees them: for diagnostics and tests.

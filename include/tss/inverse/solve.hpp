@@ -17,6 +17,7 @@
 #include "tss/inverse/lo_solver.hpp"
 #include "tss/inverse/metrics.hpp"
 #include "tss/inverse/options.hpp"
+#include "tss/inverse/power_limit.hpp"
 #include "tss/inverse/result.hpp"
 #include "tss/inverse/run_air.hpp"
 #include "tss/inverse/solve_options.hpp"
@@ -106,6 +107,8 @@ InverseResult solve_checked(const Model& model, const trajectory::DesiredTraject
       solver.set_air(air);
       result = solver.solve(x0, u0);
     }
+    result.power = power_history(model, result.flown, air);
+    if (options.tss.saturation == SaturationMode::kStop) stop_at_power_limit(result);
     result.metrics = compute_metrics(result, desired, model.limits(), result.fast_step_s);
     return result;
   } catch (const std::exception& e) {  // out of memory, optimizer set-up: no result to keep

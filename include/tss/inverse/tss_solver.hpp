@@ -9,11 +9,14 @@
 // Both return open-loop control histories.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "tss/inverse/attitude_filter.hpp"
 #include "tss/inverse/fast_problem.hpp"
+#include "tss/inverse/power_limit.hpp"
 #include "tss/inverse/result.hpp"
 #include "tss/inverse/slow_problem.hpp"
 #include "tss/inverse/verification.hpp"
@@ -90,6 +93,7 @@ class TssSolver {
     saturations_ = SaturationLog();
     details.held_slow_intervals = held_slow_intervals_;
     held_slow_intervals_ = 0;
+    power_evaluations_ = 0;
     if (options_.verification_reuses_fast_flight()) {
       close_reused_flight(x_end_, result);
     } else {
@@ -156,7 +160,9 @@ class TssSolver {
       const double t0 = i * dt;
       const double c0 = phase_seconds_now();
       slow_f.set_time(t0);  // the quasi-steady balance sees the air of the interval's start
-      const SlowSolution sol = slow.solve(start, slow_target(t0, start), guess);
+      const SlowTarget target = slow_target(t0, start);
+      const CollectiveCeiling ceiling = power_ceiling(t0, start, target, x, u_fast);
+      const SlowSolution sol = slow.solve(start, target, guess, ceiling);
       result.stats.slow.cpu_seconds += phase_seconds_now() - c0;
       result.stats.slow_evaluations += sol.iterations;
       result.tss()->slow.push_back(
@@ -198,8 +204,33 @@ class TssSolver {
       if (!fast_ok || (!next_solved && i + 1 < intervals)) break;
       z_now = z_next;
     }
-    result.stats.slow.rhs_evaluations = slow_f.evaluations();
+    result.stats.slow.rhs_evaluations = slow_f.evaluations() + power_evaluations_;
     result.stats.fast.rhs_evaluations = fast_f.evaluations();
+  }
+
+  // hold, with a model that has a power limit: the largest collective the power and torque
+  // limits allow over the interval, at its start (the slow states there, the attitude,
+  // internal states and cyclic and pedals flown now) and at the velocity it is to end with
+  // (arresting a descent needs more power at the end than at the start), which the slow
+  // problem's collective does not exceed.
+  CollectiveCeiling power_ceiling(double t0, const SlowStart& start, const SlowTarget& target,
+                                  State x, const core::Vector3<double>& u_fast) {
+    if (options_.saturation != SaturationMode::kHold || !has_power_) return {};
+    core::Control u;
+    u << u_fast(0), u_fast(1), 0.0, u_fast(2);
+    std::optional<env::LocalAir> local;
+    if (air_) local = air_->at(t0, start.position_I);
+    const auto& lim = model_.limits();
+    CollectiveCeiling lowest;
+    core::position_I(x) = start.position_I;
+    for (const core::Vector3<double>& v : {start.velocity_I, target.velocity_I}) {
+      core::velocity_I(x) = v;
+      const CollectiveCeiling c = collective_ceiling(
+          model_, x, u, local ? &*local : nullptr, lim.min(core::kDeltaC), lim.max(core::kDeltaC));
+      power_evaluations_ += static_cast<std::uint64_t>(c.evaluations);
+      if (c.value_rad < lowest.value_rad) lowest = c;
+    }
+    return lowest;
   }
 
   void solve_paper_scheme(const State& x0, const core::Control& u0, const SlowControl& z0,
@@ -370,6 +401,8 @@ class TssSolver {
   State x_end_ = State::Zero();  // where the flown sub-intervals have got to
   SaturationLog saturations_;    // hold: the controls kept at their limits so far
   int held_slow_intervals_ = 0;  // hold: slow intervals the held problem solved so far
+  bool has_power_ = model::has_power(model_);  // the model has power data
+  std::uint64_t power_evaluations_ = 0;        // hold: the collective ceilings' evaluations
 };
 
 }  // namespace tss::inverse

@@ -6,12 +6,14 @@
 //    reversal, the peak control rate over the displacement, both in fractions of travel, 1/s;
 //  - control margins: the smallest distance to either stop as a fraction of travel, when it
 //    happens, and whether the 10 % left that MIL-H-8501A asks for is kept;
-//  - control activity: RMS control rate (fraction of travel per s).
+//  - control activity: RMS control rate (fraction of travel per s);
+//  - for models with power data, peak power and torque and their margins (power_metrics.hpp).
 // Attitude quickness measures what the task demands (it hardly depends on the vehicle in an
 // inverse simulation); control quickness and margins measure the vehicle.
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +21,7 @@
 #include "tss/core/units.hpp"
 #include "tss/model/control_limits.hpp"
 #include "tss/mte/monotone_changes.hpp"
+#include "tss/mte/power_metrics.hpp"
 #include "tss/sim/trajectory.hpp"
 
 namespace tss::mte {
@@ -60,6 +63,7 @@ struct HqMetrics {
   std::array<std::vector<Quickness>, core::kControlSize> control;
   std::array<ControlMargin, core::kControlSize> margin;
   std::array<double, core::kControlSize> rms_rate{};  // fraction of travel per s
+  std::optional<PowerMetrics> power;                  // models with power data only
 };
 
 namespace detail {

@@ -39,6 +39,14 @@ struct Trajectory {
     control.push_back(u);
   }
   std::size_t size() const { return time_s.size(); }
+  // Keeps the first `samples` samples (a run stopped at one of them).
+  void truncate(std::size_t samples) {
+    if (samples >= size()) return;
+    time_s.resize(samples);
+    state.resize(samples);
+    control.resize(samples);
+    internal_state.resize(samples * static_cast<std::size_t>(internal_size));
+  }
   // Internal state i at sample k.
   double internal(std::size_t k, int i) const {
     return internal_state[k * static_cast<std::size_t>(internal_size) +

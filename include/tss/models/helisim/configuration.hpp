@@ -5,12 +5,14 @@
 // Units SI, angles rad. Positions are body axes from the centre of gravity (x forward,
 // y right, z down), so a part above the c.g. has a negative z.
 #include <cmath>
+#include <optional>
 #include <string>
 #include <utility>
 
 #include "tss/core/state.hpp"
 #include "tss/model/control_limits.hpp"
 #include "tss/model/mass_properties.hpp"
+#include "tss/models/helisim/power.hpp"
 
 namespace tss::model::helisim {
 
@@ -105,7 +107,8 @@ struct Configuration {
   SurfaceData tailplane;
   SurfaceData fin;
   InflowHarmonics inflow_harmonics;
-  ControlLimits limits;  // native: theta_1c, theta_1s, theta_0, theta_0tr in rad
+  ControlLimits limits;            // native: theta_1c, theta_1s, theta_0, theta_0tr in rad
+  std::optional<PowerData> power;  // none: ideal rotor power only, no power limit (power.hpp)
 
   // Names the first field that cannot describe a helicopter.
   bool is_valid(std::string* why = nullptr) const;
@@ -157,6 +160,7 @@ inline bool Configuration::is_valid(std::string* why) const {
     }
   }
   if (!limits.is_valid(why)) return false;
+  if (power && !power->is_valid(why)) return false;
   return true;
 }
 

@@ -11,12 +11,14 @@
 // follows it), and the main rotor's induced velocity takes Cheeseman and Bennett's ground
 // effect from the hub's height (environment/ground_effect.hpp).
 #include <cmath>
+#include <optional>
 #include <string>
 #include <utility>
 
 #include "tss/core/rotation.hpp"
 #include "tss/environment/ground_effect.hpp"
 #include "tss/environment/local_air.hpp"
+#include "tss/model/power_support.hpp"
 #include "tss/model/rigid_body.hpp"
 #include "tss/model/trim_guess.hpp"
 #include "tss/models/helisim/airframe.hpp"
@@ -34,7 +36,8 @@ struct Evaluation {
   Loads<Scalar> main_rotor, tail_rotor, fuselage, tailplane, fin;
   DiscSolution<Scalar> disc;                                             // hub-wind axes
   core::Vector3<Scalar> flapping_shaft = core::Vector3<Scalar>::Zero();  // beta_0, 1c, 1s
-  Scalar main_rotor_power_W{0}, tail_rotor_power_W{0};
+  Scalar main_rotor_power_W{0}, tail_rotor_power_W{0};  // ideal: blade-element torque x speed
+  Scalar main_rotor_induced_power_W{0};                 // its ideal induced part, T v_i
   Scalar tail_rotor_lambda_i{0};
   Scalar dynamic_inflow_rate{0};           // d lambda_i0 / dt, 1/s (kDynamic only)
   double ground_effect_coefficient = 0.0;  // (R / 4z)^2 at the hub, 0 out of ground effect
@@ -186,6 +189,7 @@ class HelisimModel {
     e.main_rotor.add_at(mr.hub_position_B_m, body_from_shaft * force_s);
     e.main_rotor.moment_B_Nm += body_from_shaft * hub_moment_s;
     e.main_rotor_power_W = torque * Scalar(mr.omega_radps);
+    e.main_rotor_induced_power_W = Scalar(force_scale * tip) * e.disc.C_T * e.disc.lambda_i0;
 
     // Tail rotor.
     const TailRotorData& tr = c_.tail_rotor;
@@ -210,6 +214,31 @@ class HelisimModel {
       e.total.moment_B_Nm += part->moment_B_Nm;
     }
     return e;
+  }
+
+  // What the engines deliver at (x, u) with the file's power section (power.hpp); empty
+  // without one.
+  std::optional<PowerDemand> power_demand(const core::StateVector<double, kStateSize>& x,
+                                          const core::Control& u, const env::LocalAir* air) const {
+    if (!c_.power) return std::nullopt;
+    const Evaluation<double> e = evaluate(x, u, air);
+    PowerDemand d;
+    d.main_rotor_power_W =
+        c_.power->main_rotor_power_W(e.main_rotor_power_W, e.main_rotor_induced_power_W);
+    d.main_rotor_torque_Nm = d.main_rotor_power_W / c_.main_rotor.omega_radps;
+    d.engine_power_W = c_.power->engine_power_W(d.main_rotor_power_W, e.tail_rotor_power_W);
+    return d;
+  }
+  // The engines' power and the transmission's torque in the given air; empty without a
+  // power section, unlimited without its `available` part.
+  std::optional<PowerAvailable> power_available(const env::LocalAir* air) const {
+    if (!c_.power) return std::nullopt;
+    PowerAvailable a;
+    if (const auto& av = c_.power->available) {
+      a.engine_power_W = av->power_W(air ? air->air.density_ratio : 1.0);
+      a.main_rotor_torque_Nm = av->torque_limit_Nm;
+    }
+    return a;
   }
 
   // x_dot = f(x, u): eqs. 1-4 of the rigid body with the loads above, and the inflow state;

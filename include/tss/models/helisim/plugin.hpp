@@ -1,6 +1,7 @@
 #pragma once
 // The Helisim-level nonlinear model's plug-in: a configuration file that says
 // `model: helisim` (data/models/bo105_nonlinear.yaml), flown at every speed.
+#include <cmath>
 #include <string>
 #include <tuple>
 #include <variant>
@@ -60,6 +61,18 @@ struct HelisimPlugin {
         {"rotor.flapping_deg.beta_0", core::rad_to_deg(e.flapping_shaft(0))},
         {"rotor.flapping_deg.beta_1c", core::rad_to_deg(e.flapping_shaft(1))},
         {"rotor.flapping_deg.beta_1s", core::rad_to_deg(e.flapping_shaft(2))}};
+    if (const auto demand = m.power_demand(x, u, air)) {  // the file's power section
+      details.push_back({"power.engine_power_kW", demand->engine_power_W / 1000.0});
+      details.push_back({"power.main_rotor_torque_kNm", demand->main_rotor_torque_Nm / 1000.0});
+      const auto available = m.power_available(air);
+      if (std::isfinite(available->engine_power_W)) {
+        details.push_back({"power.available_kW", available->engine_power_W / 1000.0});
+        details.push_back(
+            {"power.margin_kW", (available->engine_power_W - demand->engine_power_W) / 1000.0});
+      }
+      if (std::isfinite(available->main_rotor_torque_Nm))
+        details.push_back({"power.torque_limit_kNm", available->main_rotor_torque_Nm / 1000.0});
+    }
     if (e.ground_effect_coefficient > 0.0)  // in ground effect: Cheeseman and Bennett's (R/4z)^2
       details.push_back({"rotor.ground_effect_R_over_4z_squared", e.ground_effect_coefficient});
     return details;
