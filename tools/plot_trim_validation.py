@@ -40,6 +40,7 @@ def main():
             points.setdefault(cells[0], []).append((float(cells[1]), float(cells[2])))
     speeds = list(range(0, 112, 4))
     model = {p[0]: [] for p in PANELS}
+    engines = []
     for kt in speeds:
         out = subprocess.run([str(exe), "trim", "--model", "bo105_nonlinear", "--speed",
                               str(kt * 0.5144444), "--json"], capture_output=True, text=True, check=True)
@@ -49,6 +50,7 @@ def main():
                 model[quantity].append(j["controls"][role]["deg"])
         model["Theta"].append(j["attitude_deg"]["theta"])
         model["power"].append(j["rotor"]["total_power_kW"])
+        engines.append(j["power"]["engine_power_kW"])  # the model file's power section
     fig, axes = plt.subplots(2, 3, figsize=(13, 7), sharex=True)
     for ax, (quantity, _, title, tolerance) in zip(axes.flat, PANELS):
         ax.plot(speeds, model[quantity], "-", label="bo105_nonlinear")
@@ -56,6 +58,11 @@ def main():
             lo = [v - tolerance for v in model[quantity]]
             hi = [v + tolerance for v in model[quantity]]
             ax.fill_between(speeds, lo, hi, alpha=0.15, label=f"model +-{tolerance} deg (target)")
+        if quantity == "power":
+            ax.lines[-1].set_label("rotors, ideal")
+            ax.plot(speeds, engines, "-", label="engines (kappa, losses)")
+            ax.fill_between(speeds, [0.85 * v for v in engines], [1.15 * v for v in engines],
+                            alpha=0.15, label="engines +-15 % (target)")
         xs, ys = zip(*points[quantity])
         ax.plot(xs, ys, "o", label="flight test (Padfield Ch. 4)")
         ax.set_title(title)
@@ -63,6 +70,7 @@ def main():
     for ax in axes[1]:
         ax.set_xlabel("airspeed (kt)")
     axes[0][0].legend(fontsize=8)
+    axes[1][2].legend(fontsize=8)
     fig.tight_layout()
     out = ROOT / args.out / "bo105_nonlinear_trim.png"
     fig.savefig(out, dpi=90)
