@@ -28,15 +28,21 @@ struct Tally {
 
 // With the model file's power section: the engines' power (induced-power factor and
 // transmission losses, models/helisim/power.hpp) beside the flight test at its speeds.
-// With the model file's power section: the engines' power (induced-power factor and
-// transmission losses, models/helisim/power.hpp) beside the flight test at its speeds.
 template <typename Model>
 void print_power(const Model& m, const std::vector<analysis::TrimCurve>& curves,
                  const std::vector<analysis::TrimPointCheck>& ideal) {
   if (!m.configuration().power) return;
   constexpr double kTarget = 0.15;  // the "within about 15 %"
+  // The power curve only (the other quantities were trimmed for the table before), and the
+  // ideal power of those same trims, in the same order.
+  std::vector<analysis::TrimCurve> power_curve;
+  for (const auto& c : curves)
+    if (c.quantity == "power") power_curve.push_back(c);
+  std::vector<double> ideal_kW;
+  for (const auto& c : ideal)
+    if (c.quantity == "power") ideal_kW.push_back(c.model);
   const auto engines = analysis::compare_trim<Model>(
-      m, curves, [&](const model::StateOf<Model>& x, const core::Control& u) {
+      m, power_curve, [&](const model::StateOf<Model>& x, const core::Control& u) {
         return m.power_demand(x, u, nullptr)->engine_power_W / 1000.0;
       });
   std::printf("### Power beside the flight test\n\n");
@@ -45,15 +51,15 @@ void print_power(const Model& m, const std::vector<analysis::TrimCurve>& curves,
       "| within 15 %% |\n");
   std::printf("|---:|---:|---:|---:|---:|:---:|\n");
   int met = 0, total = 0;
-  for (std::size_t i = 0; i < engines.size() && i < ideal.size(); ++i) {
+  for (std::size_t i = 0; i < engines.size() && i < ideal_kW.size(); ++i) {
     const auto& c = engines[i];
-    if (c.quantity != "power" || !c.converged) continue;
+    if (!c.converged) continue;
     const double ratio = c.model / c.published;
     const bool within = std::abs(ratio - 1.0) <= kTarget;
     met += within;
     ++total;
     std::printf("| %.1f | %.1f | %.1f | %.1f | %.0f%% | %s |\n", c.speed_kt, c.published,
-                ideal[i].model, c.model, 100.0 * ratio, within ? "yes" : "**no**");
+                ideal_kW[i], c.model, 100.0 * ratio, within ? "yes" : "**no**");
   }
   const auto& p = *m.configuration().power;
   std::printf(

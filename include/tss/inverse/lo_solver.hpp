@@ -14,7 +14,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
@@ -114,7 +113,7 @@ class LoSolver {
                                    f.wind_I_mps(t_target, target_position)};
       ControlBox box = step_box(model_.limits(), u, options_.step_s);
       // hold, with a power limit: the collective no higher than the power allows here.
-      const CollectiveCeiling ceiling = power_ceiling(t, x, u);
+      const CollectiveCeiling ceiling = ceilings_.at(t, x, u, air_);
       const bool power_bound =
           cap_collective(box.lo(core::kDeltaC), box.hi(core::kDeltaC), ceiling);
       const StepOutcome step = slsqp ? step_by_slsqp(*slsqp, x, target, u, box, result.stats)
@@ -139,8 +138,7 @@ class LoSolver {
       if (progress_) progress_(result.end_time_s, desired_.duration_s());
     }
     result.stats.slow.cpu_seconds = phase_seconds_now() - c0;
-    result.stats.slow.rhs_evaluations = f.evaluations() + power_evaluations_;
-    power_evaluations_ = 0;
+    result.stats.slow.rhs_evaluations = f.evaluations() + ceilings_.take_evaluations();
     result.saturation_mode = options_.saturation;
     result.saturations = std::move(saturations_.intervals());
     saturations_ = SaturationLog();
@@ -277,19 +275,6 @@ class LoSolver {
     }
   }
 
-  // hold, with a model that has a power limit: the largest collective the power and torque
-  // limits allow at the step's start (its state, the other controls held), or none.
-  CollectiveCeiling power_ceiling(double t, const State& x, const core::Control& u) {
-    if (options_.saturation != SaturationMode::kHold || !has_power_) return {};
-    std::optional<env::LocalAir> local;
-    if (air_) local = air_->at(t, core::position_I(x));
-    const auto& lim = model_.limits();
-    const CollectiveCeiling c = collective_ceiling(model_, x, u, local ? &*local : nullptr,
-                                                   lim.min(core::kDeltaC), lim.max(core::kDeltaC));
-    power_evaluations_ += static_cast<std::uint64_t>(c.evaluations);
-    return c;
-  }
-
   const Model& model_;
 
   const trajectory::DesiredTrajectory& desired_;
@@ -298,8 +283,8 @@ class LoSolver {
   ProgressCallback progress_;
   const env::AirField* air_ = nullptr;
   SaturationLog saturations_;
-  bool has_power_ = model::has_power(model_);  // the model has power data
-  std::uint64_t power_evaluations_ = 0;        // hold: the collective ceilings' evaluations
+  // hold: the power's ceilings on each step's collective, at the step's start.
+  CollectiveCeilings<Model> ceilings_{model_, options_.saturation};
 };
 
 }  // namespace tss::inverse

@@ -16,9 +16,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "tss/core/number_text.hpp"
 #include "tss/environment/air_field.hpp"
@@ -173,6 +175,36 @@ CollectiveCeiling collective_ceiling(const Model& model, const model::StateOf<Mo
   }
   return c;
 }
+
+// hold, with a model that has a power limit: the ceilings a solver asks for, over the
+// collective's whole range, in the air at the aircraft, and the model evaluations they took;
+// with any other mode or model it finds none.
+template <model::RotorcraftModel Model>
+class CollectiveCeilings {
+ public:
+  CollectiveCeilings(const Model& model, SaturationMode mode)
+      : model_(model), active_(mode == SaturationMode::kHold && model::has_power(model)) {}
+
+  // At state x at time t (the air there; none: calm ISA sea level) with the other controls of u.
+  CollectiveCeiling at(double t, const model::StateOf<Model>& x, const core::Control& u,
+                       const env::AirField* air) {
+    if (!active_) return {};
+    std::optional<env::LocalAir> local;
+    if (air) local = air->at(t, core::position_I(x));
+    const auto& lim = model_.limits();
+    const CollectiveCeiling c = collective_ceiling(model_, x, u, local ? &*local : nullptr,
+                                                   lim.min(core::kDeltaC), lim.max(core::kDeltaC));
+    evaluations_ += static_cast<std::uint64_t>(c.evaluations);
+    return c;
+  }
+  // The evaluations so far, counted from zero again.
+  std::uint64_t take_evaluations() { return std::exchange(evaluations_, 0); }
+
+ private:
+  const Model& model_;
+  bool active_;
+  std::uint64_t evaluations_ = 0;
+};
 
 // hold: caps the collective's side [lo, hi] of a step's box at the ceiling (never below lo,
 // which the rate limit sets); whether the ceiling is now its upper side.

@@ -9,9 +9,7 @@
 // Both return open-loop control histories.
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <limits>
-#include <optional>
 #include <string>
 
 #include "tss/inverse/attitude_filter.hpp"
@@ -93,7 +91,6 @@ class TssSolver {
     saturations_ = SaturationLog();
     details.held_slow_intervals = held_slow_intervals_;
     held_slow_intervals_ = 0;
-    power_evaluations_ = 0;
     if (options_.verification_reuses_fast_flight()) {
       close_reused_flight(x_end_, result);
     } else {
@@ -175,7 +172,7 @@ class TssSolver {
     SlowControl z_now;
     if (intervals == 0 ||
         !solve_interval(0, {core::position_I(x), core::velocity_I(x)}, z0, z_now)) {
-      result.stats.slow.rhs_evaluations = slow_f.evaluations();
+      result.stats.slow.rhs_evaluations = slow_f.evaluations() + ceilings_.take_evaluations();
       return;
     }
     for (int i = 0; i < intervals; ++i) {
@@ -204,7 +201,7 @@ class TssSolver {
       if (!fast_ok || (!next_solved && i + 1 < intervals)) break;
       z_now = z_next;
     }
-    result.stats.slow.rhs_evaluations = slow_f.evaluations() + power_evaluations_;
+    result.stats.slow.rhs_evaluations = slow_f.evaluations() + ceilings_.take_evaluations();
     result.stats.fast.rhs_evaluations = fast_f.evaluations();
   }
 
@@ -215,19 +212,13 @@ class TssSolver {
   // problem's collective does not exceed.
   CollectiveCeiling power_ceiling(double t0, const SlowStart& start, const SlowTarget& target,
                                   State x, const core::Vector3<double>& u_fast) {
-    if (options_.saturation != SaturationMode::kHold || !has_power_) return {};
     core::Control u;
     u << u_fast(0), u_fast(1), 0.0, u_fast(2);
-    std::optional<env::LocalAir> local;
-    if (air_) local = air_->at(t0, start.position_I);
-    const auto& lim = model_.limits();
     CollectiveCeiling lowest;
     core::position_I(x) = start.position_I;
     for (const core::Vector3<double>& v : {start.velocity_I, target.velocity_I}) {
       core::velocity_I(x) = v;
-      const CollectiveCeiling c = collective_ceiling(
-          model_, x, u, local ? &*local : nullptr, lim.min(core::kDeltaC), lim.max(core::kDeltaC));
-      power_evaluations_ += static_cast<std::uint64_t>(c.evaluations);
+      const CollectiveCeiling c = ceilings_.at(t0, x, u, air_);
       if (c.value_rad < lowest.value_rad) lowest = c;
     }
     return lowest;
@@ -401,8 +392,8 @@ class TssSolver {
   State x_end_ = State::Zero();  // where the flown sub-intervals have got to
   SaturationLog saturations_;    // hold: the controls kept at their limits so far
   int held_slow_intervals_ = 0;  // hold: slow intervals the held problem solved so far
-  bool has_power_ = model::has_power(model_);  // the model has power data
-  std::uint64_t power_evaluations_ = 0;        // hold: the collective ceilings' evaluations
+  // hold: the power's ceilings on each slow interval's collective.
+  CollectiveCeilings<Model> ceilings_{model_, options_.saturation};
 };
 
 }  // namespace tss::inverse
