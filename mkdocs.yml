@@ -23,6 +23,7 @@ nav:
   - Results: results.md
   - Handling-qualities studies (ADS-33 MTEs): mte.md
   - "The air: atmosphere, wind, ground effect": environment.md
+  - "Models you bring: Python": python-models.md
   - Benchmarks and timing: benchmarks.md
   - Tests: testing.md
   - Repository layout: layout.md

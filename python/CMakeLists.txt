@@ -11,7 +11,7 @@ if(NOT nanobind_found EQUAL 0)
 endif()
 find_package(nanobind CONFIG REQUIRED)
 
-nanobind_add_module(tss_inverse_python NB_STATIC src/module.cpp src/run.cpp)
+nanobind_add_module(tss_inverse_python NB_STATIC src/module.cpp src/run.cpp src/python_model.cpp)
 set_target_properties(tss_inverse_python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/tss_inverse)
 target_link_libraries(tss_inverse_python PRIVATE tss_inverse::tss_inverse)

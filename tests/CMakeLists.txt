@@ -38,6 +38,7 @@ set(TSS_TEST_SOURCES
   test_environment.cpp
   test_environment_flights.cpp
   test_power.cpp
+  test_function_model.cpp
   test_cli_mte.cpp
   test_saturation.cpp
   test_cli_saturation.cpp)

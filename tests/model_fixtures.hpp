@@ -6,6 +6,7 @@
 #include "tss/core/units.hpp"
 #include "tss/io/model_file.hpp"
 #include "tss/models/compiled_models.hpp"  // trim and analysis compiled once
+#include "tss/trajectory/maneuvers.hpp"
 
 namespace tss::test {
 
@@ -17,6 +18,17 @@ inline const model::Helicopter& helicopter(const std::string& name) {
 }
 
 inline const char* const kHelicopters[] = {"bo105", "lynx", "puma"};
+
+// The linear-aero Bo-105 about 60 kt, the paper's stand-in for its AH-1G.
+inline model::LinearAeroModel bo105_60kt() {
+  return model::make_model(helicopter("bo105"), core::knots_to_mps(60.0));
+}
+
+// The paper's hurdle-hop (trajectory::HurdleHop's defaults), built once per process.
+inline const trajectory::DesiredTrajectory& paper_hurdle_hop() {
+  static const auto hop = trajectory::make_trajectory(trajectory::HurdleHop{});
+  return *hop;
+}
 
 }  // namespace tss::test
 

@@ -18,15 +18,10 @@ using namespace tss;
 
 namespace {
 
-const trajectory::DesiredTrajectory& hop() {
-  static const auto h = trajectory::make_trajectory(trajectory::HurdleHop{});
-  return *h;
-}
+const trajectory::DesiredTrajectory& hop() { return test::paper_hurdle_hop(); }
 const inverse::Constraint kZeroSideslip{core::ExtraCondition::kSideslip, 0.0};
 
-model::LinearAeroModel bo105() {
-  return model::make_model(test::helicopter("bo105"), core::knots_to_mps(60.0));
-}
+model::LinearAeroModel bo105() { return test::bo105_60kt(); }
 
 struct InvalidOption {
   const char* name;   // test name

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "python_model.hpp"
 #include "run.hpp"
 #include "tss/core/state.hpp"
 #include "tss/inverse/summary.hpp"
@@ -107,6 +108,89 @@ std::pair<std::string, bool> analysis_json(const std::string& target, double spe
   } catch (const tss::io::InputError& e) {
     throw std::invalid_argument(std::string("error: ") + e.what());
   }
+}
+
+// The same with a Python model (python_model.hpp): the model is built with the GIL held (it
+// reads the adapter), the work runs without it (the model's calls take it back). `source` is
+// declared before `release`, so that it lets go of the Python callables with the GIL held.
+std::unique_ptr<Run> solve_with_model(
+    const std::string& text, const std::string& label, const std::string& base_directory,
+    const std::vector<std::pair<std::string, std::string>>& overrides, const nb::object& model) {
+  const tss::io::ModelSource source = tss::python::python_model_source(model);
+  nb::gil_scoped_release release;
+  return std::make_unique<Run>(
+      tss::python::solve_maneuver(text, label, base_directory, to_overrides(overrides), &source));
+}
+
+void check_with_model(const std::string& text, const std::string& label,
+                      const std::string& base_directory,
+                      const std::vector<std::pair<std::string, std::string>>& overrides,
+                      const nb::object& model) {
+  const tss::io::ModelSource source = tss::python::python_model_source(model);
+  nb::gil_scoped_release release;
+  tss::python::parse_or_throw(text, label, base_directory, to_overrides(overrides), &source);
+}
+
+std::pair<std::string, bool> trim_json_with_model(const nb::object& model, double speed_mps,
+                                                  const std::string& environment_yaml) {
+  const tss::io::ModelSource source = tss::python::python_model_source(model);
+  nb::gil_scoped_release release;
+  try {
+    const auto report =
+        tss::io::trim_report(source, speed_mps, {}, environment_of(environment_yaml));
+    return {report.json, report.converged};
+  } catch (const tss::io::InputError& e) {
+    throw std::invalid_argument(std::string("error: ") + e.what());
+  }
+}
+
+std::pair<std::string, bool> analysis_json_with_model(const nb::object& model, double speed_mps,
+                                                      bool heading,
+                                                      const std::string& environment_yaml) {
+  const tss::io::ModelSource source = tss::python::python_model_source(model);
+  nb::gil_scoped_release release;
+  try {
+    const auto report =
+        tss::io::analysis_report(source, speed_mps, heading, environment_of(environment_yaml));
+    return {report.json, report.converged};
+  } catch (const tss::io::InputError& e) {
+    throw std::invalid_argument(std::string("error: ") + e.what());
+  }
+}
+
+// Seconds for `calls` derivatives of `any` at (x, u): the benchmark of a Python model's
+// per-call overhead against the same model in C++ (python/bench/bench_python_model.py).
+double derivative_seconds(const tss::io::AnyModel& any, const std::vector<double>& x,
+                          const std::vector<double>& u, int calls) {
+  return std::visit(
+      [&](const auto& m) {
+        using State = tss::model::StateOf<std::decay_t<decltype(m)>>;
+        if (x.size() != static_cast<std::size_t>(State::RowsAtCompileTime) || u.size() != 4)
+          throw std::invalid_argument("x: expected the model's state size, u: 4 controls");
+        const State state = Eigen::Map<const State>(x.data());
+        const tss::core::Control control = Eigen::Map<const tss::core::Control>(u.data());
+        volatile double sink = 0.0;  // the calls are not optimized away
+        const auto t0 = std::chrono::steady_clock::now();
+        for (int k = 0; k < calls; ++k) sink = sink + m.derivative(state, control)(0);
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      },
+      any);
+}
+
+// A Python model through the library's call path (the GIL taken, the arrays made, checked).
+double python_derivative_seconds(const nb::object& model, const std::vector<double>& x,
+                                 const std::vector<double>& u, int calls) {
+  const tss::io::ModelSource source = tss::python::python_model_source(model);
+  nb::gil_scoped_release release;
+  return derivative_seconds(tss::io::make_any_model(source, 0.0), x, u, calls);
+}
+
+// A built-in model or model file in C++ alone (a table model about speed_mps).
+double cpp_derivative_seconds(const std::string& model, double speed_mps,
+                              const std::vector<double>& x, const std::vector<double>& u,
+                              int calls) {
+  return derivative_seconds(tss::io::make_any_model(tss::io::load_named_model(model), speed_mps), x,
+                            u, calls);
 }
 
 nb::tuple table(const Run& run) {
@@ -217,6 +301,23 @@ NB_MODULE(_core, m) {
   m.def("analysis_json", &analysis_json, nb::arg("model_or_maneuver"), nb::arg("speed_mps"),
         nb::arg("heading"), nb::arg("environment_yaml"), nb::call_guard<nb::gil_scoped_release>(),
         "Poles and zeros at trim as `tss_inverse analyze --json` prints them, and convergence");
+  m.def("solve_with_model", &solve_with_model, nb::arg("text"), nb::arg("label"),
+        nb::arg("base_directory"), nb::arg("overrides"), nb::arg("model"),
+        "solve() flying a Python model (the package's checked adapter) instead of the file's.");
+  m.def("check_with_model", &check_with_model, nb::arg("text"), nb::arg("label"),
+        nb::arg("base_directory"), nb::arg("overrides"), nb::arg("model"),
+        "check() with a Python model in place of the file's.");
+  m.def("trim_json_with_model", &trim_json_with_model, nb::arg("model"), nb::arg("speed_mps"),
+        nb::arg("environment_yaml"), "trim_json() of a Python model.");
+  m.def("analysis_json_with_model", &analysis_json_with_model, nb::arg("model"),
+        nb::arg("speed_mps"), nb::arg("heading"), nb::arg("environment_yaml"),
+        "analysis_json() of a Python model.");
+  m.def("python_derivative_seconds", &python_derivative_seconds, nb::arg("model"), nb::arg("x"),
+        nb::arg("u"), nb::arg("calls"),
+        "Seconds for `calls` derivatives of a Python model through the library's call path.");
+  m.def("cpp_derivative_seconds", &cpp_derivative_seconds, nb::arg("model"), nb::arg("speed_mps"),
+        nb::arg("x"), nb::arg("u"), nb::arg("calls"), nb::call_guard<nb::gil_scoped_release>(),
+        "Seconds for `calls` derivatives of a built-in model in C++ alone.");
   m.def("cpp_solve_seconds", &cpp_solve_seconds, nb::arg("text"), nb::arg("label"),
         nb::arg("base_directory"), nb::arg("repetitions"), nb::call_guard<nb::gil_scoped_release>(),
         "Wall time of `repetitions` parses and solves in C++ alone (benchmark reference).");

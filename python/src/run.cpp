@@ -22,18 +22,20 @@ double thread_cpu_seconds() {
 
 io::Maneuver parse_or_throw(const std::string& yaml_text, const std::string& file_label,
                             const std::string& base_directory,
-                            const std::vector<io::Override>& overrides) {
+                            const std::vector<io::Override>& overrides,
+                            const io::ModelSource* given_model) {
   try {
-    return io::parse_maneuver(yaml_text, file_label, base_directory, overrides);
+    return io::parse_maneuver(yaml_text, file_label, base_directory, overrides, given_model);
   } catch (const io::InputError& e) {
     throw std::invalid_argument(std::string("error: ") + e.what());
   }
 }
 
 Run solve_maneuver(const std::string& yaml_text, const std::string& file_label,
-                   const std::string& base_directory, const std::vector<io::Override>& overrides) {
+                   const std::string& base_directory, const std::vector<io::Override>& overrides,
+                   const io::ModelSource* given_model) {
   Run run;
-  run.maneuver = parse_or_throw(yaml_text, file_label, base_directory, overrides);
+  run.maneuver = parse_or_throw(yaml_text, file_label, base_directory, overrides, given_model);
   const double t0 = thread_cpu_seconds();
   io::FlownManeuver flown = io::solve_maneuver(run.maneuver);
   run.model_name = std::move(flown.model_name);

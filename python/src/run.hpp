@@ -26,13 +26,16 @@ struct Run {
 
 // Parses (with overrides) and solves, as the command does. Throws std::invalid_argument
 // ("error: FILE:LINE: ...", the command's words) for bad input.
+// given_model: a model to fly instead of the maneuver's (a Python model), or nullptr.
 Run solve_maneuver(const std::string& yaml_text, const std::string& file_label,
-                   const std::string& base_directory, const std::vector<io::Override>& overrides);
+                   const std::string& base_directory, const std::vector<io::Override>& overrides,
+                   const io::ModelSource* given_model = nullptr);
 
 // Parses (with overrides) without solving: the same std::invalid_argument as solve_maneuver.
 io::Maneuver parse_or_throw(const std::string& yaml_text, const std::string& file_label,
                             const std::string& base_directory,
-                            const std::vector<io::Override>& overrides);
+                            const std::vector<io::Override>& overrides,
+                            const io::ModelSource* given_model = nullptr);
 
 // The smallest distance of any flown control from its nearest position limit, as a fraction
 // of the control's full range (0: on a limit; 0.5: mid-range), over every flown sample.

@@ -10,6 +10,7 @@ import os
 from typing import Any, Optional
 
 from . import _core
+from .python_model import adapter_of
 
 # The command's default speed for a trim: 60 kt.
 _DEFAULT_TRIM_SPEED_MPS = 60.0 * 1852.0 / 3600.0
@@ -27,9 +28,17 @@ def _checked(what: str, text_and_converged: tuple[str, bool]) -> dict[str, Any]:
     text, converged = text_and_converged
     result = json.loads(text)
     if not converged:
-        status = result.get("status") or result.get("trim", {}).get("status")
-        raise CommandFailed(f"tss_inverse {what}: trim {status}", result)
+        trim_part = result if "status" in result else result.get("trim", {})
+        message = f"tss_inverse {what}: trim {trim_part.get('status')}"
+        if trim_part.get("message"):  # a Python model's failure
+            message += f": {trim_part['message']}"
+        raise CommandFailed(message, result)
     return result
+
+
+def _is_named(model: Any) -> bool:
+    """A built-in name or a file's path, not a Python model."""
+    return isinstance(model, (str, os.PathLike))
 
 
 def _speed(speed_mps: Optional[float], default: float) -> float:
@@ -52,28 +61,37 @@ def _environment_yaml(environment: Optional[dict[str, Any]]) -> str:
     return json.dumps({"environment": environment})
 
 
-def trim(model: str = "bo105", speed_mps: Optional[float] = None, interpolate: bool = False,
+def trim(model: Any = "bo105", speed_mps: Optional[float] = None, interpolate: bool = False,
          duration_s: Optional[float] = None,
          environment: Optional[dict[str, Any]] = None) -> dict[str, Any]:
     """`tss_inverse trim --json`: the level-flight trim (attitude, controls and their fractions,
-    poles, and the rotor state of a nonlinear model) of a built-in model or a model file, in
-    calm ISA sea-level air or in the steady air of `environment` (the keys of a maneuver's
-    environment section: atmosphere, wind, ground). duration_s (the command's open-loop flight)
-    is not part of the report and is ignored."""
+    poles, and the rotor state of a nonlinear model) of a built-in model, a model file or a
+    Python model (tss_inverse.python_model), in calm ISA sea-level air or in the steady air of
+    `environment` (the keys of a maneuver's environment section: atmosphere, wind, ground).
+    duration_s (the command's open-loop flight) is not part of the report and is ignored."""
     del duration_s
-    model = os.fspath(model)
     speed = _speed(speed_mps, _DEFAULT_TRIM_SPEED_MPS)
+    if not _is_named(model):
+        adapter = adapter_of(model)
+        return _checked(f"trim {adapter.name}", _core.trim_json_with_model(
+            adapter, speed, _environment_yaml(environment)))
+    model = os.fspath(model)
     return _checked(f"trim {model}", _core.trim_json(model, speed, bool(interpolate),
                                                      _environment_yaml(environment)))
 
 
-def analyze(model_or_maneuver: str = "bo105", speed_mps: Optional[float] = None,
+def analyze(model_or_maneuver: Any = "bo105", speed_mps: Optional[float] = None,
             heading: bool = False,
             environment: Optional[dict[str, Any]] = None) -> dict[str, Any]:
     """`tss_inverse analyze --json`: poles and transmission zeros at trim of a model (built-in
-    name or file) or of a maneuver's model (at its initial speed unless speed_mps is given), in
-    the maneuver's environment or in `environment` (as for trim)."""
-    target = os.fspath(model_or_maneuver)
+    name, file or Python model; at 60 kt unless speed_mps is given) or of a maneuver's model
+    (at its initial speed unless speed_mps is given), in the maneuver's environment or in
+    `environment` (as for trim)."""
     speed = -1.0 if speed_mps is None else _speed(speed_mps, 0.0)
+    if not _is_named(model_or_maneuver):
+        adapter = adapter_of(model_or_maneuver)
+        return _checked(f"analyze {adapter.name}", _core.analysis_json_with_model(
+            adapter, speed, bool(heading), _environment_yaml(environment)))
+    target = os.fspath(model_or_maneuver)
     return _checked(f"analyze {target}", _core.analysis_json(target, speed, bool(heading),
                                                              _environment_yaml(environment)))

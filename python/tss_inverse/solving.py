@@ -7,11 +7,12 @@ from typing import Any, Iterable, Mapping, Optional
 
 from . import _core
 from ._maneuver import ManeuverSource, ManeuverText, override_pairs
+from .python_model import adapter_of
 from .result import Result
 
 
-def solve(maneuver: ManeuverSource, overrides: Optional[Mapping[str, Any]] = None,
-          **keyword_overrides: Any) -> Result:
+def solve(maneuver: ManeuverSource, overrides: Optional[Mapping[str, Any]] = None, *,
+          model: Any = None, **keyword_overrides: Any) -> Result:
     """Inverse simulation of a maneuver, as `tss_inverse MANEUVER.yaml` runs it.
 
     maneuver: a path to a maneuver YAML, or a dict of the same shape (docs/maneuver-format.md).
@@ -19,6 +20,10 @@ def solve(maneuver: ManeuverSource, overrides: Optional[Mapping[str, Any]] = Non
         mapping or unpacked as keywords (solve(m, **{"solver.method": "lo"})); a keyword may
         spell the dots as double underscores (solver__method="lo"). Applied in order, each
         checked exactly as if the file said it.
+    model: a model written in Python (tss_inverse.python_model's protocol) flown instead of
+        the file's model.builtin or model.file; the file's other model keys (trim_speed,
+        control_rate_limits_deg_s) apply to it. Its failures are a result with status
+        "aborted" and the Python exception's message.
 
     Returns a Result whatever the run's outcome (status "saturated", "diverged", ...). Raises
     ValueError for bad input: the command's message ("error: FILE:LINE: field: ...") or, for a
@@ -27,21 +32,39 @@ def solve(maneuver: ManeuverSource, overrides: Optional[Mapping[str, Any]] = Non
     text = ManeuverText.of(maneuver)
     merged = dict(overrides or {})
     merged.update({k.replace("__", "."): v for k, v in keyword_overrides.items()})
-    return _solve_text(text, merged)
+    return _solve_text(text, merged, None if model is None else adapter_of(model))
 
 
-def _solve_text(text: ManeuverText, overrides: Mapping[str, Any]) -> Result:
-    run = _core.solve(text.text, text.label, text.base_directory, override_pairs(overrides))
-    return Result(run)
+def solve_text(text: ManeuverText, overrides: Mapping[str, Any], model: Any = None) -> "_core.Run":
+    """The core's run of a maneuver text, with the file's model or a checked Python model."""
+    pairs = override_pairs(overrides)
+    if model is None:
+        return _core.solve(text.text, text.label, text.base_directory, pairs)
+    return _core.solve_with_model(text.text, text.label, text.base_directory, pairs, model)
+
+
+def check_text(text: ManeuverText, overrides: Mapping[str, Any], model: Any = None) -> None:
+    """Parses without solving: ValueError as solve's."""
+    pairs = override_pairs(overrides)
+    if model is None:
+        _core.check(text.text, text.label, text.base_directory, pairs)
+    else:
+        _core.check_with_model(text.text, text.label, text.base_directory, pairs, model)
+
+
+def _solve_text(text: ManeuverText, overrides: Mapping[str, Any], model: Any) -> Result:
+    return Result(solve_text(text, overrides, model))
 
 
 def solve_many(cases: Iterable[tuple[ManeuverSource, Mapping[str, Any]] | ManeuverSource],
-               threads: int = 1) -> list[Result]:
+               threads: int = 1, model: Any = None) -> list[Result]:
     """Solves every case on `threads` threads; results in the order of the cases.
 
     A case is a maneuver (path or dict) or a (maneuver, overrides) pair. A case with bad input
-    raises its ValueError here, after the others have finished.
+    raises its ValueError here, after the others have finished. model: a Python model flown in
+    every case (as solve's); its derivatives take the GIL, so threads do not run them at once.
     """
+    adapter = None if model is None else adapter_of(model)
     prepared = []
     for case in cases:
         maneuver, overrides = case if isinstance(case, tuple) else (case, {})
@@ -49,6 +72,6 @@ def solve_many(cases: Iterable[tuple[ManeuverSource, Mapping[str, Any]] | Maneuv
     if threads < 1:
         raise ValueError(f"threads: must be at least 1, got {threads}")
     if threads == 1:
-        return [_solve_text(t, o) for t, o in prepared]
+        return [_solve_text(t, o, adapter) for t, o in prepared]
     with ThreadPoolExecutor(max_workers=threads) as pool:
-        return list(pool.map(lambda case: _solve_text(*case), prepared))
+        return list(pool.map(lambda case: _solve_text(*case, adapter), prepared))

@@ -15,7 +15,9 @@ import pandas as pd
 
 from . import _core
 from ._maneuver import ManeuverSource, ManeuverText, override_pairs
+from .python_model import adapter_of
 from .result import Result
+from .solving import check_text, solve_text
 
 # A Dask task should last seconds, so that scheduling (milliseconds per task) stays small.
 TARGET_TASK_SECONDS = 2.0
@@ -72,13 +74,14 @@ def case_row(result: Result) -> dict[str, Any]:
     }
 
 
-def solve_chunk(base: ManeuverText, chunk: list[tuple[int, dict[str, Any]]]) -> list[tuple[int, dict]]:
+def solve_chunk(base: ManeuverText, chunk: list[tuple[int, dict[str, Any]]],
+                model: Any = None) -> list[tuple[int, dict]]:
     """Runs a chunk of (index, overrides) cases where it is called (a Dask worker, a thread);
-    a case is a row whatever its outcome."""
+    a case is a row whatever its outcome. model: a Python model (or its adapter), or None."""
+    adapter = None if model is None else adapter_of(model)
     rows = []
     for index, overrides in chunk:
-        run = _core.solve(base.text, base.label, base.base_directory, override_pairs(overrides))
-        rows.append((index, case_row(Result(run))))
+        rows.append((index, case_row(Result(solve_text(base, overrides, adapter)))))
     return rows
 
 
@@ -115,7 +118,7 @@ def sweep(base: ManeuverSource, grid: Optional[Mapping[str, Sequence[Any]]] = No
           cases: Optional[Sequence[Mapping[str, Any]]] = None, client: Any = None,
           chunk_size: Optional[int] = None, threads: Optional[int] = None,
           overrides: Optional[Mapping[str, Any]] = None, invalid: str = "raise",
-          progress: Optional[bool] = None) -> pd.DataFrame:
+          progress: Optional[bool] = None, model: Any = None) -> pd.DataFrame:
     """Solves the maneuver `base` once per case and tabulates the outcomes.
 
     grid: {dotted key: values}, every combination (the last key varies fastest); or
@@ -132,6 +135,10 @@ def sweep(base: ManeuverSource, grid: Optional[Mapping[str, Sequence[Any]]] = No
     trajectory kind can describe (a hurdle-hop too high for its duration at its speed). After
     that, every case is a row, saturated, diverged or failed: the sweep never stops on one.
 
+    model: a Python model (tss_inverse.python_model) flown in every case instead of the file's.
+    Its derivatives take the GIL, so local threads do not run them at once: give a Dask client
+    with worker processes for parallel cases (the model is sent to them, so it must pickle).
+
     Returns a DataFrame in the order of the cases: one column per override key, then
     RESULT_COLUMNS (status, saturation time and control, max and final position error, peak
     body rates, smallest control margin as a fraction of range, CPU seconds and derivative
@@ -147,11 +154,12 @@ def sweep(base: ManeuverSource, grid: Optional[Mapping[str, Sequence[Any]]] = No
     if invalid not in ("raise", "row"):
         raise ValueError(f"invalid: expected 'raise' or 'row', got {invalid!r}")
     text = ManeuverText.of(base)
+    adapter = None if model is None else adapter_of(model)  # checked once, here
     rows: dict[int, dict] = {}
     valid = []
     for index, case in enumerate(case_list):
         try:
-            _core.check(text.text, text.label, text.base_directory, override_pairs(case))
+            check_text(text, case, adapter)
             valid.append((index, case))
         except ValueError as e:
             if invalid == "raise":
@@ -162,7 +170,7 @@ def sweep(base: ManeuverSource, grid: Optional[Mapping[str, Sequence[Any]]] = No
     first: list = []
     if valid:  # the first case alone: its time sets the chunk size (it is also a row)
         t0 = time.perf_counter()
-        first = solve_chunk(text, valid[:1])
+        first = solve_chunk(text, valid[:1], adapter)
         case_seconds = max(time.perf_counter() - t0, 1e-4)
         if chunk_size is None:
             rest = len(valid) - 1
@@ -177,10 +185,10 @@ def sweep(base: ManeuverSource, grid: Optional[Mapping[str, Sequence[Any]]] = No
     bar.update(len(case_list) - len(valid) + len(first))
     try:
         if client is not None:
-            _run_on_dask(client, text, chunks, rows, bar.update)
+            _run_on_dask(client, text, chunks, rows, bar.update, model)
         else:
             with ThreadPoolExecutor(max_workers=workers) as pool:
-                futures = [pool.submit(solve_chunk, text, chunk) for chunk in chunks]
+                futures = [pool.submit(solve_chunk, text, chunk, adapter) for chunk in chunks]
                 for future in as_completed(futures):
                     done = future.result()
                     rows.update(done)
@@ -203,11 +211,14 @@ def _worker_count(client: Any, threads: Optional[int]) -> int:
 
 
 def _run_on_dask(client: Any, text: ManeuverText, chunks: list, rows: dict,
-                 advance: Callable[[int], None]) -> None:
+                 advance: Callable[[int], None], model: Any = None) -> None:
     from dask.distributed import as_completed as dask_completed
 
     base = client.scatter(text, broadcast=True)
-    futures = client.map(solve_chunk, [base] * len(chunks), chunks, pure=False)
+    # The user's model itself travels (each worker checks it again): it must pickle.
+    shipped = None if model is None else client.scatter(model, broadcast=True)
+    futures = client.map(solve_chunk, [base] * len(chunks), chunks, [shipped] * len(chunks),
+                         pure=False)
     for future in dask_completed(futures):
         done = future.result()
         rows.update(done)

@@ -263,12 +263,17 @@ void read_mte_section(const Context& c, const YAML::Node& root,
   m.mte = std::move(s);
 }
 
-void parse_model_section(const Context& c, const YAML::Node& node, Maneuver& m) {
+// given_model: the model the caller flies instead of model.builtin or model.file (which are
+// then not read); the section's other keys apply to it.
+void parse_model_section(const Context& c, const YAML::Node& node, const ModelSource* given_model,
+                         Maneuver& m) {
   c.r.reject_unknown_keys(
       node, {"builtin", "file", "trim_speed", "interpolate", "control_rate_limits_deg_s"}, "model");
   if (node["builtin"] && node["file"]) c.r.fail(node, "model: give builtin or file, not both");
   try {
-    if (node["file"]) {
+    if (given_model) {
+      m.model = *given_model;
+    } else if (node["file"]) {
       m.model = load_model_source_file(existing_file(c, node["file"], "model.file"));
     } else {
       const std::string name = node["builtin"] ? node["builtin"].Scalar() : "bo105";
@@ -298,7 +303,8 @@ void parse_model_section(const Context& c, const YAML::Node& node, Maneuver& m) 
 namespace {
 
 Maneuver parse_maneuver_document(const YAML::Node& root, const std::string& file_label,
-                                 const std::string& base_directory) {
+                                 const std::string& base_directory,
+                                 const ModelSource* given_model) {
   const Context c{detail::FieldReader{file_label}, base_directory};
   c.r.reject_unknown_keys(
       root, {"name", "model", "trajectory", "constraint", "environment", "solver", "output", "mte"},
@@ -310,7 +316,7 @@ Maneuver parse_maneuver_document(const YAML::Node& root, const std::string& file
   m.name = root["name"] ? root["name"].Scalar() : m.stem;
 
   const YAML::Node model_node = root["model"] ? root["model"] : YAML::Node(YAML::NodeType::Map);
-  parse_model_section(c, model_node, m);
+  parse_model_section(c, model_node, given_model, m);
 
   const YAML::Node tr = c.r.require(root, "trajectory", "trajectory");
   if (!tr.IsMap()) c.r.fail(tr, "trajectory: expected a mapping");
@@ -403,7 +409,7 @@ Maneuver parse_maneuver(const std::string& yaml_text, const std::string& file_la
                         const std::string& base_directory) {
   return detail::with_yaml_errors_located(file_label, [&] {
     return parse_maneuver_document(detail::load_document(yaml_text, file_label), file_label,
-                                   base_directory);
+                                   base_directory, nullptr);
   });
 }
 
@@ -427,12 +433,13 @@ YAML::Node document_with_overrides(const std::string& yaml_text, const std::stri
 std::string override_text(const Override& o) { return "override " + o.key + "=" + o.value_yaml; }
 
 Maneuver parse_maneuver(const std::string& yaml_text, const std::string& file_label,
-                        const std::string& base_directory, const std::vector<Override>& overrides) {
+                        const std::string& base_directory, const std::vector<Override>& overrides,
+                        const ModelSource* given_model) {
   auto parse_with = [&](std::size_t count) {
     return detail::with_yaml_errors_located(file_label, [&] {
       return parse_maneuver_document(
           document_with_overrides(yaml_text, file_label, overrides, count), file_label,
-          base_directory);
+          base_directory, given_model);
     });
   };
   if (overrides.empty()) return parse_with(0);

@@ -46,11 +46,20 @@ FileKind file_kind(const std::string& path) {
   return k;
 }
 
+// A plug-in whose models are built in the program (kFileKind nullptr) reads no files.
+template <typename P>
+constexpr bool reads_files() {
+  return P::kFileKind != nullptr;
+}
+
 std::string known_kinds() {
   std::string list;
   for_each_plugin([&](auto plugin) {
-    const std::string kind = decltype(plugin)::kFileKind;
-    if (!kind.empty()) list += (list.empty() ? "" : ", ") + kind;
+    using P = decltype(plugin);
+    if constexpr (reads_files<P>()) {
+      const std::string kind = P::kFileKind;
+      if (!kind.empty()) list += (list.empty() ? "" : ", ") + kind;
+    }
   });
   return list;
 }
@@ -113,7 +122,9 @@ ModelSource load_model_source_file(const std::string& path) {
   std::optional<ModelSource> source;
   for_each_plugin([&](auto plugin) {
     using P = decltype(plugin);
-    if (!source && k.kind == P::kFileKind) source = ModelSource{P::load_file(path)};
+    if constexpr (reads_files<P>()) {
+      if (!source && k.kind == P::kFileKind) source = ModelSource{P::load_file(path)};
+    }
   });
   if (!source) {
     throw InputError(path, k.line,

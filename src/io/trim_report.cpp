@@ -55,7 +55,17 @@ template <typename Model>
 JsonReport trim_json(const Model& m, double speed_mps, const env::Environment& environment) {
   model::TrimRequest request{.speed_mps = speed_mps, .air = trim_air(m, environment)};
   if (request.airspeed_mps() < 1.0) request.condition = core::ExtraCondition::kHeading;
-  const auto t = model::trim(m, request);
+  model::BasicTrimResult<Model::kStateSize> t;
+  try {
+    t = model::trim(m, request);
+  } catch (const std::exception& failure) {  // a function model's own failure
+    nlohmann::json j;
+    j["model"] = m.name();
+    j["speed_mps"] = speed_mps;
+    j["status"] = std::string(core::to_string(core::SolverStatus::kAborted));
+    j["message"] = failure.what();
+    return {j.dump(2), false};
+  }
   const bool converged = t.status == core::SolverStatus::kConverged;
   const env::LocalAir* air = request.air ? &*request.air : nullptr;
   const auto poles = model::eigenvalues(model::linearize(m, t.state, t.control, 1e-6, air).A);
@@ -129,6 +139,43 @@ env::Environment load_environment_file(const std::string& path) {
   return parse_environment(read_text_file(path, "environment file"), path);
 }
 
+namespace {
+// The analysis of `source` at V in `e`; heading: outputs with heading, not sideslip.
+JsonReport analysis_json(const ModelSource& source, double V, bool heading,
+                         const env::Environment& e) {
+  const io::AnyModel any = make_any_model(source, table_speed_mps(V, e));
+  const auto air = std::visit([&](const auto& model) { return trim_air(model, e); }, any);
+  const model::TrimRequest request{.speed_mps = V, .air = air};
+  if (!heading && request.airspeed_mps() < 1.0) heading = true;  // sideslip undefined at hover
+  const auto extra =
+      heading ? inverse::ExtraCondition::kHeading : inverse::ExtraCondition::kSideslip;
+  nlohmann::json j;
+  j["model"] = source.name();
+  j["speed_mps"] = V;
+  analysis::TrimAnalysis a;
+  try {
+    a = std::visit([&](const auto& model) { return analysis::analyze_trim(model, request, extra); },
+                   any);
+  } catch (const std::exception& failure) {  // a function model's own failure
+    j["trim"] = {{"status", std::string(core::to_string(core::SolverStatus::kAborted))},
+                 {"message", failure.what()}};
+    return {j.dump(2), false};
+  }
+  j["trim"] = {
+      {"status", std::string(core::to_string(a.trim.status))},
+      {"residual", a.trim.residual_norm},
+      {"phi_deg", core::rad_to_deg(a.trim.state(core::kPhi))},
+      {"theta_deg", core::rad_to_deg(a.trim.state(core::kTheta))},
+      {"psi_deg", core::rad_to_deg(a.trim.state(core::kPsi))},
+      {"controls", {a.trim.control(0), a.trim.control(1), a.trim.control(2), a.trim.control(3)}}};
+  j["outputs"] = heading ? "R_N, R_E, R_D, psi" : "R_N, R_E, R_D, beta";
+  j["poles"] = modes_json(a.poles);
+  j["transmission_zeros"] = modes_json(a.zeros);
+  if (air) j["environment"] = air_json(*air);
+  return {j.dump(2), a.trim.status == core::SolverStatus::kConverged};
+}
+}  // namespace
+
 JsonReport analysis_report(const std::string& target, double speed_mps, bool heading,
                            const env::Environment& environment) {
   env::Environment e = environment;
@@ -143,30 +190,13 @@ JsonReport analysis_report(const std::string& target, double speed_mps, bool hea
     default_speed = m.trajectory->at(0.0).velocity.norm();  // over the ground
     heading = heading || m.constraint.kind == inverse::ExtraCondition::kHeading;
   }
-  const double V = speed_mps >= 0.0 ? speed_mps : default_speed;
-  const io::AnyModel any = make_any_model(source, table_speed_mps(V, e));
-  const auto air = std::visit([&](const auto& model) { return trim_air(model, e); }, any);
-  const model::TrimRequest request{.speed_mps = V, .air = air};
-  if (!heading && request.airspeed_mps() < 1.0) heading = true;  // sideslip undefined at hover
-  const auto extra =
-      heading ? inverse::ExtraCondition::kHeading : inverse::ExtraCondition::kSideslip;
-  const auto a = std::visit(
-      [&](const auto& model) { return analysis::analyze_trim(model, request, extra); }, any);
-  nlohmann::json j;
-  j["model"] = source.name();
-  j["speed_mps"] = V;
-  j["trim"] = {
-      {"status", std::string(core::to_string(a.trim.status))},
-      {"residual", a.trim.residual_norm},
-      {"phi_deg", core::rad_to_deg(a.trim.state(core::kPhi))},
-      {"theta_deg", core::rad_to_deg(a.trim.state(core::kTheta))},
-      {"psi_deg", core::rad_to_deg(a.trim.state(core::kPsi))},
-      {"controls", {a.trim.control(0), a.trim.control(1), a.trim.control(2), a.trim.control(3)}}};
-  j["outputs"] = heading ? "R_N, R_E, R_D, psi" : "R_N, R_E, R_D, beta";
-  j["poles"] = modes_json(a.poles);
-  j["transmission_zeros"] = modes_json(a.zeros);
-  if (air) j["environment"] = air_json(*air);
-  return {j.dump(2), a.trim.status == core::SolverStatus::kConverged};
+  return analysis_json(source, speed_mps >= 0.0 ? speed_mps : default_speed, heading, e);
+}
+
+JsonReport analysis_report(const ModelSource& source, double speed_mps, bool heading,
+                           const env::Environment& environment) {
+  return analysis_json(source, speed_mps >= 0.0 ? speed_mps : core::knots_to_mps(60.0), heading,
+                       environment);
 }
 
 }  // namespace tss::io

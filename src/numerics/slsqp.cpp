@@ -1,31 +1,55 @@
 // NLopt glue of numerics::Slsqp through NLopt's C interface (the C++ wrapper copies bounds
 // and the start into std::vectors on every call and reports stops by exceptions).
+// An exception from the problem (a function model's failure, say) must not unwind through
+// NLopt's C frames: the callbacks catch it, stop NLopt, and minimize() throws it again.
 #include "tss/numerics/slsqp.hpp"
 
 #include <nlopt.h>
 
+#include <algorithm>
+#include <exception>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
 namespace tss::numerics {
 
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
 struct Slsqp::Impl {
   nlopt_opt opt = nullptr;
   SlsqpProblem* problem = nullptr;
+  std::exception_ptr failure;  // the problem's exception, thrown again after NLopt returns
 
   static void check(nlopt_result r) {
     if (r < 0) throw std::runtime_error("NLopt SLSQP set-up failed");
   }
+  // Runs f, or after the first exception stops NLopt and keeps it.
+  template <typename F>
+  static void guarded(void* data, F&& f) {
+    auto* impl = static_cast<Impl*>(data);
+    if (impl->failure) return;
+    try {
+      f(*impl->problem);
+    } catch (...) {
+      impl->failure = std::current_exception();
+      nlopt_force_stop(impl->opt);
+    }
+  }
   static double objective(unsigned, const double* x, double* grad, void* data) {
-    return static_cast<Impl*>(data)->problem->objective(x, grad);
+    double value = kNaN;
+    guarded(data, [&](SlsqpProblem& p) { value = p.objective(x, grad); });
+    return value;
   }
-  static void equalities(unsigned, double* result, unsigned, const double* x, double* grad,
+  static void equalities(unsigned m, double* result, unsigned, const double* x, double* grad,
                          void* data) {
-    static_cast<Impl*>(data)->problem->equalities(x, result, grad);
+    guarded(data, [&](SlsqpProblem& p) { p.equalities(x, result, grad); });
+    if (static_cast<Impl*>(data)->failure) std::fill(result, result + m, kNaN);
   }
-  static void inequalities(unsigned, double* result, unsigned, const double* x, double* grad,
+  static void inequalities(unsigned m, double* result, unsigned, const double* x, double* grad,
                            void* data) {
-    static_cast<Impl*>(data)->problem->inequalities(x, result, grad);
+    guarded(data, [&](SlsqpProblem& p) { p.inequalities(x, result, grad); });
+    if (static_cast<Impl*>(data)->failure) std::fill(result, result + m, kNaN);
   }
   ~Impl() {
     if (opt) nlopt_destroy(opt);
@@ -68,7 +92,9 @@ void Slsqp::force_stop() { nlopt_force_stop(impl_->opt); }
 
 SlsqpOutcome Slsqp::minimize(double* x) {
   SlsqpOutcome out;
+  impl_->failure = nullptr;
   const nlopt_result r = nlopt_optimize(impl_->opt, x, &out.objective);
+  if (impl_->failure) std::rethrow_exception(impl_->failure);
   out.nlopt_code = static_cast<int>(r);
   switch (r) {
     case NLOPT_FORCED_STOP:

@@ -68,8 +68,13 @@ std::string override_text(const Override& o);  // "override KEY=VALUE", as error
 // The maneuver with the overrides applied in order. A problem in the file itself is reported
 // at its line as without overrides; a problem an override brings is an InputError at line 0
 // whose message starts with override_text(o).
+// given_model: a model to fly instead of the one the file names (model.builtin, model.file;
+// not read then), such as a function model (tss/models/function); the file's other model
+// keys (trim_speed, control_rate_limits_deg_s) apply to it and the environment is checked
+// against it.
 Maneuver parse_maneuver(const std::string& yaml_text, const std::string& file_label,
-                        const std::string& base_directory, const std::vector<Override>& overrides);
+                        const std::string& base_directory, const std::vector<Override>& overrides,
+                        const ModelSource* given_model = nullptr);
 
 // The file with overrides (the command's flags, Python's keyword overrides).
 Maneuver load_maneuver_file(const std::string& path, const std::vector<Override>& overrides);

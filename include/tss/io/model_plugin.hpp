@@ -6,6 +6,8 @@
 //     using Source = ...;                  // what its file describes (tables, a configuration)
 //     using Models = std::tuple<...>;      // the model types it builds (alternatives of AnyModel)
 //     static constexpr const char* kFileKind = "my_model";  // its files say `model: my_model`
+//                                         // ("": files without a model key; nullptr: no files,
+//                                         // models built in the program: models/function)
 //     static std::vector<std::string> builtin_names();      // shipped data/models/NAME.yaml
 //     static Source load_file(const std::string& path);     // throws InputError
 //     static const std::string& name(const Source&);

@@ -21,7 +21,9 @@ struct JsonReport {
 // airspeed): attitude, controls and their fractions of range, poles, and what the model adds
 // (a nonlinear rotor's power, inflow, flapping). In an environment the trim is at the origin in
 // its steady air (atmosphere, sheared steady wind, ground; no gusts or turbulence), and the
-// report gains an `environment` entry; a model that cannot fly it is an InputError.
+// report gains an `environment` entry; a model that cannot fly it is an InputError. A model
+// whose derivative throws (a function model's failure) gives status "aborted" and a
+// "message", as does the analysis's trim.
 JsonReport trim_report(const ModelSource& source, double speed_mps,
                        model::ConditionSelection selection = model::ConditionSelection::kNearest,
                        const env::Environment& environment = {});
@@ -31,6 +33,9 @@ JsonReport trim_report(const ModelSource& source, double speed_mps,
 // that default (60 kt for a model).
 // A maneuver's own environment section, or `environment` when given (not calm), is the air.
 JsonReport analysis_report(const std::string& model_or_maneuver, double speed_mps, bool heading,
+                           const env::Environment& environment = {});
+// The same of a model already built (a function model, say); speed_mps < 0: 60 kt.
+JsonReport analysis_report(const ModelSource& source, double speed_mps, bool heading,
                            const env::Environment& environment = {});
 
 // The `environment:` section of a YAML file (a maneuver file, or a file with only that

@@ -6,11 +6,12 @@
 // (include/tss/models/NAME with plugin.hpp, src/models/NAME) and its plug-in on this list.
 #include <tuple>
 
+#include "tss/models/function/plugin.hpp"
 #include "tss/models/helisim/plugin.hpp"
 #include "tss/models/linear_aero/plugin.hpp"
 
 namespace tss::io {
 
-using ModelPlugins = std::tuple<LinearAeroPlugin, HelisimPlugin>;
+using ModelPlugins = std::tuple<LinearAeroPlugin, HelisimPlugin, FunctionModelPlugin>;
 
 }  // namespace tss::io

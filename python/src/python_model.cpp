@@ -1,0 +1,169 @@
+// A Python object as a function model: the GIL-taking calls and their checks.
+#include "python_model.hpp"
+
+#include <nanobind/ndarray.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tss/models/function/plugin.hpp"
+
+namespace nb = nanobind;
+
+namespace tss::python {
+
+namespace {
+
+// A Python callable the model's copies share: the solvers copy models without the GIL, so
+// they copy this shared pointer, never the Python reference; the last copy takes the GIL to
+// let go of the callable.
+class SharedCallable {
+ public:
+  explicit SharedCallable(nb::object f) : f_(std::move(f)) {}
+  ~SharedCallable() {
+    nb::gil_scoped_acquire gil;
+    f_ = nb::object();
+  }
+  SharedCallable(const SharedCallable&) = delete;
+  SharedCallable& operator=(const SharedCallable&) = delete;
+  const nb::object& get() const { return f_; }
+
+ private:
+  nb::object f_;
+};
+
+using Array1 = nb::ndarray<nb::numpy, double, nb::ndim<1>>;
+
+// A new NumPy array holding a copy of v (the user's function may keep or change it).
+template <typename Vector>
+nb::object to_numpy(const Vector& v) {
+  auto* data = new double[static_cast<std::size_t>(v.size())];
+  for (int i = 0; i < v.size(); ++i) data[i] = v(i);
+  nb::capsule owner(data, [](void* p) noexcept { delete[] static_cast<double*>(p); });
+  return nb::cast(Array1(data, {static_cast<std::size_t>(v.size())}, owner));
+}
+
+// "ValueError: the message" of the exception being handled.
+std::string exception_text(const nb::python_error& e) {
+  std::string type = "exception";
+  try {
+    type = nb::cast<std::string>(e.type().attr("__name__"));
+  } catch (...) {
+  }
+  std::string value;
+  try {
+    value = nb::cast<std::string>(nb::str(e.value()));
+  } catch (...) {
+  }
+  return value.empty() ? type : type + ": " + value;
+}
+
+// `result` as N doubles, or a std::runtime_error that says what came back instead.
+template <int N>
+core::StateVector<double, N> state_of(const nb::object& result, const std::string& what) {
+  using Input = nb::ndarray<double, nb::ndim<1>, nb::device::cpu>;
+  Input values;
+  if (!nb::try_cast(result, values, true)) {
+    nb::object converted;
+    try {  // a list or another array-like: as NumPy sees it
+      converted = nb::module_::import_("numpy").attr("asarray")(result, "float64");
+    } catch (const nb::python_error&) {
+    }
+    if (!converted.is_valid() || !nb::try_cast(converted, values, true)) {
+      throw std::runtime_error(what + " returned " +
+                               nb::cast<std::string>(nb::str(result.type().attr("__name__"))) +
+                               ", not a 1-D array of " + std::to_string(N) + " floats");
+    }
+  }
+  if (values.shape(0) != static_cast<std::size_t>(N)) {
+    throw std::runtime_error(what + " returned " + std::to_string(values.shape(0)) +
+                             " values, expected the model's state_size " + std::to_string(N));
+  }
+  core::StateVector<double, N> x_dot;
+  const auto view = values.view();
+  for (int i = 0; i < N; ++i) x_dot(i) = view(static_cast<std::size_t>(i));
+  return x_dot;
+}
+
+template <int N>
+model::FunctionModel<N> make_model(const nb::object& adapter) {
+  const auto name = nb::cast<std::string>(adapter.attr("name"));
+  model::ControlLimits limits;
+  const auto low = nb::cast<std::vector<double>>(adapter.attr("control_min"));
+  const auto high = nb::cast<std::vector<double>>(adapter.attr("control_max"));
+  const auto rate = nb::cast<std::vector<double>>(adapter.attr("control_rate_per_s"));
+  for (int i = 0; i < core::kControlSize; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    limits.min(i) = low.at(k);
+    limits.max(i) = high.at(k);
+    limits.rate_per_s(i) = rate.at(k);
+  }
+  auto derivative = std::make_shared<SharedCallable>(adapter.attr("derivative"));
+  const std::string what = "model " + name + ": derivative(x, u)";
+  auto derivative_function = [derivative, what](const core::StateVector<double, N>& x,
+                                                const core::Control& u) {
+    nb::gil_scoped_acquire gil;
+    try {
+      return state_of<N>(derivative->get()(to_numpy(x), to_numpy(u)), what);
+    } catch (const nb::python_error& e) {
+      throw std::runtime_error(what + " raised " + exception_text(e));
+    }
+  };
+  typename model::FunctionModel<N>::TrimGuessFunction guess_function;
+  const nb::object guess_attr = adapter.attr("initial_trim_guess");
+  if (!guess_attr.is_none()) {
+    auto guess = std::make_shared<SharedCallable>(guess_attr);
+    const std::string guess_what = "model " + name + ": initial_trim_guess(speed_mps)";
+    // The adapter returns (phi_rad, theta_rad, [4 controls], [state_size - 12 internal]).
+    guess_function = [guess, guess_what](double speed_mps) {
+      nb::gil_scoped_acquire gil;
+      try {
+        const auto t = nb::cast<nb::tuple>(guess->get()(speed_mps));
+        model::TrimGuess<N> g;
+        g.phi_rad = nb::cast<double>(t[0]);
+        g.theta_rad = nb::cast<double>(t[1]);
+        const auto controls = nb::cast<std::vector<double>>(t[2]);
+        const auto internal = nb::cast<std::vector<double>>(t[3]);
+        for (int i = 0; i < core::kControlSize; ++i) g.controls(i) = controls.at(std::size_t(i));
+        for (int i = 0; i < g.internal.size(); ++i) g.internal(i) = internal.at(std::size_t(i));
+        return g;
+      } catch (const nb::python_error& e) {
+        throw std::runtime_error(guess_what + " raised " + exception_text(e));
+      }
+    };
+  }
+  return model::FunctionModel<N>(name, limits, std::move(derivative_function),
+                                 std::move(guess_function));
+}
+
+// The compiled size N..kLargest that equals `size`.
+template <int N>
+io::ModelSource source_of_size(const nb::object& adapter, int size) {
+  if constexpr (N > model::kLargestFunctionModelSize) {
+    throw std::invalid_argument("state_size " + std::to_string(size) + " is not compiled");
+  } else {
+    if (size == N) return io::ModelSource{io::FunctionModelSource{make_model<N>(adapter)}};
+    return source_of_size<N + 1>(adapter, size);
+  }
+}
+
+}  // namespace
+
+io::ModelSource python_model_source(const nb::object& adapter) {
+  const int size = nb::cast<int>(adapter.attr("state_size"));
+  if (size < model::kSmallestFunctionModelSize || size > model::kLargestFunctionModelSize) {
+    throw std::invalid_argument("error: model.state_size: " + std::to_string(size) +
+                                " is not a compiled size (" +
+                                std::to_string(model::kSmallestFunctionModelSize) + " to " +
+                                std::to_string(model::kLargestFunctionModelSize) +
+                                ": the 12 rigid-body states and up to four of the model's own)");
+  }
+  return source_of_size<model::kSmallestFunctionModelSize>(adapter, size);
+}
+
+}  // namespace tss::python

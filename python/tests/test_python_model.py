@@ -1,0 +1,187 @@
+"""Models written in Python (tss_inverse.python_model): the paper's linear Bo-105 re-written in
+Python from its data file (examples/python_model/linear_bo105.py, which calls nothing of the
+library) flies the C++ model's CSV; trim, analyze and sweep take a Python model; whatever the
+model's function does wrong is a result with status "aborted" and the message, never a crash."""
+
+import math
+import sys
+
+import numpy as np
+import pytest
+
+import tss_inverse
+from tss_inverse import CommandFailed
+
+from conftest import HOP, ROOT
+
+sys.path.insert(0, str(ROOT / "examples" / "python_model"))
+from linear_bo105 import LinearBo105  # noqa: E402
+
+MODEL_FILE = ROOT / "data" / "models" / "bo105.yaml"
+TRIM_SPEED = 30.87  # hurdle_hop.yaml's model.trim_speed: the 60 kt table
+
+
+@pytest.fixture(scope="module")
+def bo105():
+    return LinearBo105(TRIM_SPEED, MODEL_FILE)
+
+
+@pytest.fixture(scope="module")
+def flown(bo105):
+    return tss_inverse.solve(HOP, model=bo105), tss_inverse.solve(HOP)
+
+
+def test_the_python_bo105_flies_the_cpp_models_csv(flown):
+    python_run, cpp_run = flown
+    assert python_run.ok and cpp_run.ok, (python_run.message, cpp_run.message)
+    a, b = python_run.to_dataframe(), cpp_run.to_dataframe()
+    assert list(a.columns) == list(b.columns)
+    assert len(a) == len(b) == 961  # 30 s at the 1/32 s integration step
+    # Two implementations in different floating-point order, through iterative solvers that
+    # stop at their tolerances: the same numbers to 1e-5 in the CSV's units (m, deg, deg/s);
+    # measured: 7.8e-7 at most (q_deg_s), examples/python_model/fly_hurdle_hop.py.
+    for column in b.columns:
+        if column == "cpu_seconds":
+            continue
+        assert np.max(np.abs(a[column] - b[column])) < 1e-5, column
+    assert python_run.report["model"] == "MBB Bo-105 (Python)"
+    # The same work, up to an iteration here and there that roundoff adds or saves.
+    assert python_run.report["rhs_evaluations"] == pytest.approx(
+        cpp_run.report["rhs_evaluations"], rel=0.02)
+
+
+def test_trim_and_analyze_take_a_python_model(bo105):
+    python_trim = tss_inverse.trim(bo105, speed_mps=TRIM_SPEED)
+    cpp_trim = tss_inverse.trim(str(MODEL_FILE), speed_mps=TRIM_SPEED)
+    assert python_trim["model"] == "MBB Bo-105 (Python)"
+    for angle in ("phi", "theta", "psi"):
+        assert python_trim["attitude_deg"][angle] == pytest.approx(
+            cpp_trim["attitude_deg"][angle], abs=1e-8)
+    for control, values in cpp_trim["controls"].items():
+        assert python_trim["controls"][control]["deg"] == pytest.approx(values["deg"], abs=1e-8)
+    python_poles = tss_inverse.analyze(bo105, speed_mps=TRIM_SPEED)["poles"]
+    cpp_poles = tss_inverse.analyze(str(MODEL_FILE), speed_mps=TRIM_SPEED)["poles"]
+    assert len(python_poles) == len(cpp_poles) == 12
+    for p, c in zip(python_poles, cpp_poles):
+        assert p["real"] == pytest.approx(c["real"], abs=1e-5)
+        assert p["imag"] == pytest.approx(c["imag"], abs=1e-5)
+
+
+def test_a_sweep_flies_a_python_model(bo105):
+    table = tss_inverse.sweep(HOP, grid={"trajectory.height": [20, 40]}, model=bo105, threads=2,
+                              progress=False)
+    assert list(table["model"]) == ["MBB Bo-105 (Python)"] * 2
+    assert table["ok"].all(), list(table["message"])
+    hop_40 = tss_inverse.solve(HOP, model=bo105, **{"trajectory.height": 40})
+    assert table["max_error_m"][1] == hop_40.report["max_position_error_m"]
+
+
+class Failing(LinearBo105):
+    """The Bo-105 whose derivative goes wrong after `calls` calls, in one way."""
+
+    def __init__(self, how, calls):
+        super().__init__(TRIM_SPEED, MODEL_FILE)
+        self.name = "failing"
+        self.how, self.calls, self.count = how, calls, 0
+
+    def derivative(self, x, u):
+        x_dot = super().derivative(x, u)
+        self.count += 1
+        if self.count <= self.calls:
+            return x_dot
+        if self.how == "raise":
+            raise ZeroDivisionError("the user's model divided by zero")
+        if self.how == "shape":
+            return x_dot[:11]
+        if self.how == "nan":
+            x_dot[4] = math.nan
+            return x_dot
+        return None  # "none"
+
+
+FAILURES = {
+    "raise": "model failing: derivative(x, u) raised ZeroDivisionError: the user's model divided by zero",
+    "shape": "model failing: derivative(x, u) returned 11 values, expected the model's state_size 12",
+    "nan": "model failing: derivative not finite: d/dt q = nan",
+    "none": "model failing: derivative(x, u) returned NoneType, not a 1-D array of 12 floats",
+}
+
+
+@pytest.mark.parametrize("how", sorted(FAILURES))
+@pytest.mark.parametrize("calls", [0, 3000], ids=["in_trim", "in_the_solve"])
+def test_a_failing_python_model_is_an_aborted_result_with_the_message(how, calls):
+    result = tss_inverse.solve(HOP, model=Failing(how, calls))
+    assert result.status == "aborted"
+    assert not result.ok
+    assert FAILURES[how] in result.message
+    with pytest.raises(CommandFailed, match="aborted") as failure:
+        tss_inverse.trim(Failing(how, 0), speed_mps=TRIM_SPEED)
+    assert FAILURES[how] in str(failure.value)
+
+
+class Lagged(LinearBo105):
+    """13 states: the Bo-105 and a first-order lag of the collective that feeds nothing back."""
+
+    state_size = 13
+    TAU_S = 0.5
+
+    def initial_trim_guess(self, speed_mps):
+        return {**super().initial_trim_guess(speed_mps), "internal": [self.u_e[2]]}
+
+    def derivative(self, x, u):
+        return np.append(super().derivative(x[:12], u), (u[2] - x[12]) / self.TAU_S)
+
+
+def test_a_python_models_own_states_follow_the_rigid_body(bo105, flown):
+    lagged = tss_inverse.solve(HOP, model=Lagged(TRIM_SPEED, MODEL_FILE))
+    assert lagged.ok, lagged.message
+    np.testing.assert_allclose(lagged.states, flown[0].states, atol=1e-6)
+    lag = lagged.model_states[:, 0]
+    collective = lagged.controls[:, 2]  # rad
+    # The lag starts at the trim collective and follows its own equation: over each step h,
+    # exactly lag' = c + (lag - c) exp(-h / tau) for a collective c held at its mean.
+    assert lag[0] == pytest.approx(collective[0], abs=1e-9)
+    h = np.diff(lagged.time)
+    mean = 0.5 * (collective[1:] + collective[:-1])
+    predicted = mean + (lag[:-1] - mean) * np.exp(-h / Lagged.TAU_S)
+    assert np.max(np.abs(lag[1:] - predicted)) < 1e-3 * np.ptp(collective)
+
+
+@pytest.mark.parametrize("change, field", [
+    (lambda m: delattr_class(m, "state_size"), "model.state_size"),
+    (lambda m: setattr(m, "state_size", 17), "model.state_size: 17 is not between 12"),
+    (lambda m: m.control_limits.pop("delta_P"), "model.control_limits.delta_P: missing"),
+    (lambda m: m.control_limits.update(delta_Q=(0, 1)), "model.control_limits.delta_Q: not a control"),
+    (lambda m: m.control_limits.update(delta_C=(1, 0)), "model.control_limits.delta_C: expected finite min < max"),
+    (lambda m: m.control_rate_limits.update(delta_A=0), "model.control_rate_limits.delta_A: expected a positive rate"),
+    (lambda m: setattr(m, "derivative", None), "model.derivative: missing"),
+])
+def test_a_model_that_breaks_the_protocol_is_a_value_error_naming_the_attribute(change, field):
+    model = LinearBo105(TRIM_SPEED, MODEL_FILE)
+    change(model)
+    with pytest.raises(ValueError, match=field.replace(".", r"\.")):
+        tss_inverse.solve(HOP, model=model)
+
+
+def delattr_class(model, name):
+    """Hides a class attribute from the instance (state_size is the class's)."""
+    setattr(model, name, None)
+
+
+def test_a_python_model_in_wind_is_refused_at_the_environment(bo105):
+    with pytest.raises(ValueError, match="does not see the environment"):
+        tss_inverse.solve(HOP, {"environment.wind.speed_mps": 5}, model=bo105)
+
+
+def test_every_derivative_the_report_counts_is_a_call_of_the_python_function():
+    class Counting(LinearBo105):
+        calls = 0
+
+        def derivative(self, x, u):
+            Counting.calls += 1
+            return super().derivative(x, u)
+
+    counted = tss_inverse.solve(HOP, model=Counting(TRIM_SPEED, MODEL_FILE))
+    assert counted.ok
+    # The report counts the solve's derivatives; the initial trim's are the rest (a few hundred).
+    assert 0 <= Counting.calls - counted.report["rhs_evaluations"] < 2000

@@ -1,0 +1,7 @@
+// The solvers and analysis compiled once for the 13-state function model (declared extern in
+// tss/models/function/compiled.hpp; one size per file, so that they compile in parallel).
+#define TSS_NO_EXTERN_TEMPLATES
+#include "tss/models/function/compiled.hpp"
+
+TSS_SOLVERS_FOR_MODEL(, tss::model::FunctionModel<13>)
+TSS_ANALYSIS_FOR_MODEL(, tss::model::FunctionModel<13>)

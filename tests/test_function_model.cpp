@@ -1,0 +1,151 @@
+// The function model (tss/models/function): a model given as std::functions flies as the C++
+// type it wraps (the example's 16-state lagged Bo-105 through the compiled 16-state solvers),
+// and the function's failures, an exception or a NaN, wherever they happen (trim, the slow
+// problem's SLSQP, LO's steps), end the run as `aborted` with the message; a maneuver flies a
+// given model with its own model keys applied; trim and analysis reports say `aborted`.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <limits>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "actuator_lag_model.hpp"
+#include "model_fixtures.hpp"
+#include "tss/core/units.hpp"
+#include "tss/io/input_error.hpp"
+#include "tss/io/maneuver_file.hpp"
+#include "tss/io/solve_maneuver.hpp"
+#include "tss/io/trim_report.hpp"
+#include "tss/models/compiled_models.hpp"
+#include "tss/trajectory/maneuvers.hpp"
+
+using namespace tss;
+
+namespace {
+
+using Lagged = custom::ActuatorLagModel<model::LinearAeroModel>;
+
+const trajectory::DesiredTrajectory& hop() { return test::paper_hurdle_hop(); }
+const inverse::Constraint kZeroSideslip{core::ExtraCondition::kSideslip, 0.0};
+
+model::LinearAeroModel bo105() { return test::bo105_60kt(); }
+Lagged lagged_bo105() { return Lagged(bo105(), core::Control::Constant(0.05)); }
+
+model::FunctionModel<16> function_of(const Lagged& m) {
+  return model::FunctionModel<16>(
+      "lagged as functions", m.limits(),
+      [m](const auto& x, const auto& u) { return m.derivative(x, u); },
+      [m](double speed_mps) { return m.initial_trim_guess(speed_mps); });
+}
+
+// The 12-state Bo-105 as functions that fail after `calls` derivatives: throw, or give NaN.
+enum class Failure { kThrow, kNaN };
+model::FunctionModel<12> failing_after(std::uint64_t calls, Failure how) {
+  auto count = std::make_shared<std::atomic<std::uint64_t>>(0);
+  const auto m = bo105();
+  return model::FunctionModel<12>(
+      "failing", m.limits(),
+      [m, count, calls, how](const auto& x, const auto& u) {
+        auto x_dot = m.derivative(x, u);
+        if (++*count > calls) {
+          if (how == Failure::kThrow) throw std::runtime_error("the user's model gave up");
+          x_dot(core::kQ) = std::numeric_limits<double>::quiet_NaN();
+        }
+        return x_dot;
+      },
+      [m](double speed_mps) { return m.initial_trim_guess(speed_mps); });
+}
+
+}  // namespace
+
+TEST(FunctionModel, FliesAsTheTypeItWraps) {
+  // Through the 16-state compiled solvers (the example's actuators are the model's own states).
+  const Lagged typed = lagged_bo105();
+  const auto direct = inverse::solve(typed, hop(), kZeroSideslip, {});
+  const auto through_functions = inverse::solve(function_of(typed), hop(), kZeroSideslip, {});
+  ASSERT_TRUE(direct.ok()) << direct.message;
+  ASSERT_TRUE(through_functions.ok()) << through_functions.message;
+  ASSERT_EQ(through_functions.flown.state.size(), direct.flown.state.size());
+  EXPECT_EQ(through_functions.flown.internal_size, 4);
+  for (std::size_t k = 0; k < direct.flown.state.size(); ++k) {
+    EXPECT_LT((through_functions.flown.state[k] - direct.flown.state[k]).cwiseAbs().maxCoeff(),
+              1e-12);
+    EXPECT_LT((through_functions.flown.control[k] - direct.flown.control[k]).cwiseAbs().maxCoeff(),
+              1e-12);
+  }
+  EXPECT_EQ(through_functions.stats.rhs_total(), direct.stats.rhs_total());
+}
+
+TEST(FunctionModel, AFailureAnywhereIsAnAbortedRunWithTheMessage) {
+  // 10 calls: in the initial trim; 5000: in the TSS slow problem (inside NLopt's SLSQP) or in
+  // LO's steps.
+  using Step = inverse::LoOptions::StepSolver;
+  const std::pair<inverse::Method, Step> methods[] = {{inverse::Method::kTss, Step::kNewton},
+                                                      {inverse::Method::kLo, Step::kNewton},
+                                                      {inverse::Method::kLo, Step::kSlsqp}};
+  for (const auto& [method, step] : methods) {
+    for (const std::uint64_t calls : {std::uint64_t{10}, std::uint64_t{5000}}) {
+      inverse::SolveOptions options;
+      options.method = method;
+      options.lo_solver = step;
+      const auto thrown =
+          inverse::solve(failing_after(calls, Failure::kThrow), hop(), kZeroSideslip, options);
+      EXPECT_EQ(thrown.status, core::SolverStatus::kAborted) << thrown.message;
+      EXPECT_NE(thrown.message.find("the user's model gave up"), std::string::npos)
+          << thrown.message;
+      const auto nan =
+          inverse::solve(failing_after(calls, Failure::kNaN), hop(), kZeroSideslip, options);
+      EXPECT_EQ(nan.status, core::SolverStatus::kAborted) << nan.message;
+      EXPECT_NE(nan.message.find("model failing: derivative not finite: d/dt q = nan"),
+                std::string::npos)
+          << nan.message;
+    }
+  }
+}
+
+TEST(FunctionModel, AManeuverFliesTheGivenModelWithItsOwnModelKeys) {
+  const std::string text = R"(model:
+  builtin: lynx
+  control_rate_limits_deg_s: {theta_1s: 30}  # delta_B
+trajectory: {kind: hurdle_hop}
+)";
+  const io::ModelSource given{io::FunctionModelSource{function_of(lagged_bo105())}};
+  io::Maneuver m = io::parse_maneuver(text, "given.yaml", ".", {}, &given);
+  EXPECT_EQ(m.model.name(), "lagged as functions");  // not the file's lynx
+  EXPECT_DOUBLE_EQ(m.model.limits().rate_per_s(core::kDeltaB), core::deg_to_rad(30.0));
+  const io::FlownManeuver flown = io::solve_maneuver(m);
+  EXPECT_EQ(flown.model_name, "lagged as functions");
+  EXPECT_TRUE(flown.result.ok()) << flown.result.message;
+
+  // The environment is checked against the given model: a function sees no wind.
+  const std::string windy = text + "environment: {wind: {speed_mps: 5, from_deg: 0}}\n";
+  try {
+    io::parse_maneuver(windy, "given.yaml", ".", {}, &given);
+    FAIL() << "a function model in wind was accepted";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(e.message().find("does not see the environment"), std::string::npos) << e.message();
+    EXPECT_EQ(e.line(), 5);
+  }
+}
+
+TEST(FunctionModel, TrimAndAnalysisReportsSayAborted) {
+  const io::ModelSource failing{io::FunctionModelSource{failing_after(3, Failure::kThrow)}};
+  const auto trim = io::trim_report(failing, core::knots_to_mps(60.0));
+  EXPECT_FALSE(trim.converged);
+  const auto t = nlohmann::json::parse(trim.json);
+  EXPECT_EQ(t["status"], "aborted");
+  EXPECT_NE(t["message"].get<std::string>().find("gave up"), std::string::npos);
+  const auto analysis = io::analysis_report(failing, -1.0, false);
+  EXPECT_FALSE(analysis.converged);
+  EXPECT_EQ(nlohmann::json::parse(analysis.json)["trim"]["status"], "aborted");
+
+  // And a working one trims as its type does.
+  const io::ModelSource working{io::FunctionModelSource{function_of(lagged_bo105())}};
+  const auto good = nlohmann::json::parse(io::trim_report(working, core::knots_to_mps(60.0)).json);
+  const auto typed = model::trim(lagged_bo105(), {.speed_mps = core::knots_to_mps(60.0)});
+  EXPECT_EQ(good["status"], "converged");
+  EXPECT_NEAR(good["attitude_deg"]["theta"].get<double>(),
+              core::rad_to_deg(typed.state(core::kTheta)), 1e-9);
+}
