@@ -17,6 +17,7 @@ option(TSS_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(TSS_BUILD_APPS "Build the tss_inverse command" ON)
 option(TSS_BUILD_FUZZERS "Build the libFuzzer harnesses (clang only; see fuzz/)" OFF)
 option(TSS_BUILD_PYTHON "Build the Python package's module (needs Python with nanobind)" OFF)
+option(TSS_WITH_JSBSIM "Build the JSBSim model adapter (scripts/setup-jsbsim first)" OFF)
 
 # Each shipped model is a folder: include/tss/models/NAME (the model, its compiled.hpp and its
 # I/O plug-in plugin.hpp, registered in include/tss/models/builtin_models.hpp) and
@@ -104,6 +105,10 @@ target_compile_definitions(tss_inverse_io PRIVATE
   TSS_INSTALLED_DATA_DIR="${TSS_INSTALLED_DATA_DIR}")
 tss_set_warnings(tss_inverse_io)
 set_target_properties(tss_inverse_io PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME io)
+
+if(TSS_WITH_JSBSIM)
+  include(cmake/Jsbsim.cmake)
+endif()
 
 # tss_inverse::tss_inverse: all three.
 add_library(tss_inverse INTERFACE)

@@ -24,6 +24,7 @@ nav:
   - Handling-qualities studies (ADS-33 MTEs): mte.md
   - "The air: atmosphere, wind, ground effect": environment.md
   - "Models you bring: Python": python-models.md
+  - "JSBSim's AH-1S (optional)": jsbsim.md
   - Benchmarks and timing: benchmarks.md
   - Tests: testing.md
   - Repository layout: layout.md

@@ -8,10 +8,20 @@ install(TARGETS tss_inverse_core EXPORT tss_inverse_coreTargets
 install(TARGETS tss_inverse_models EXPORT tss_inverse_modelsTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS tss_inverse_io tss_inverse EXPORT tss_inverse_ioTargets
+# With the JSBSim adapter, io depends on it (and on the libJSBSim.a it was built with).
+set(tss_io_targets tss_inverse_io tss_inverse)
+if(TSS_WITH_JSBSIM)
+  list(APPEND tss_io_targets tss_inverse_jsbsim)
+endif()
+install(TARGETS ${tss_io_targets} EXPORT tss_inverse_ioTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/tss DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(TSS_WITH_JSBSIM)
+  install(DIRECTORY include/tss DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+else()  # the adapter's header only where it is built
+  install(DIRECTORY include/tss DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+          PATTERN "jsbsim" EXCLUDE)
+endif()
 install(DIRECTORY data/ DESTINATION ${TSS_DATA_INSTALL_DIR})
 foreach(component core models io)
   install(EXPORT tss_inverse_${component}Targets NAMESPACE tss_inverse::

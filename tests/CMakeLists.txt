@@ -81,3 +81,26 @@ if(TSS_BUILD_ALLOCATION_TESTS)
   gtest_discover_tests(tss_allocation_tests DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "TSS_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 endif()
+
+# The JSBSim adapter's tests (TSS_WITH_JSBSIM; ctest --preset jsbsim runs only these, by label).
+if(TSS_WITH_JSBSIM)
+  add_executable(tss_jsbsim_tests jsbsim/test_jsbsim.cpp)
+  target_link_libraries(tss_jsbsim_tests PRIVATE tss_inverse::tss_inverse GTest::gtest_main)
+  target_include_directories(tss_jsbsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(tss_jsbsim_tests PRIVATE
+    "TSS_INVERSE_EXE=\"$<TARGET_FILE:tss_inverse_app>\""
+    "TSS_JSBSIM_DEFAULT_ROOT=\"${TSS_JSBSIM_DIR}/source\"")
+  add_dependencies(tss_jsbsim_tests tss_inverse_app)
+  tss_set_warnings(tss_jsbsim_tests)
+  # The numbers of docs/jsbsim.md: the trim comparison table, a maneuver flown and replayed.
+  foreach(tool trim_table fly_and_replay)
+    add_executable(tss_jsbsim_${tool} jsbsim/${tool}.cpp)
+    target_link_libraries(tss_jsbsim_${tool} PRIVATE tss_inverse::tss_inverse)
+    target_compile_definitions(tss_jsbsim_${tool} PRIVATE
+      "TSS_JSBSIM_DEFAULT_ROOT=\"${TSS_JSBSIM_DIR}/source\"")
+    tss_set_warnings(tss_jsbsim_${tool})
+  endforeach()
+  gtest_discover_tests(tss_jsbsim_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS jsbsim
+                                  ENVIRONMENT "TSS_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+endif()

@@ -149,3 +149,19 @@ TEST(FunctionModel, TrimAndAnalysisReportsSayAborted) {
   EXPECT_NEAR(good["attitude_deg"]["theta"].get<double>(),
               core::rad_to_deg(typed.state(core::kTheta)), 1e-9);
 }
+
+TEST(FunctionModel, AJsbsimNameWithoutTheAdapterSaysSo) {
+  if (io::is_builtin_model("jsbsim:ah1s")) GTEST_SKIP() << "built with the JSBSim adapter";
+  try {
+    io::parse_maneuver("model: {builtin: \"jsbsim:ah1s\"}\ntrajectory: {kind: hurdle_hop}\n",
+                       "jsbsim.yaml", ".", {});
+    FAIL() << "jsbsim:ah1s accepted without the adapter";
+  } catch (const io::InputError& e) {
+    EXPECT_EQ(e.line(), 1);
+    EXPECT_NE(e.message().find("model.builtin: 'jsbsim:ah1s' is a JSBSim aircraft: this build has "
+                               "no JSBSim adapter"),
+              std::string::npos)
+        << e.message();
+  }
+  EXPECT_THROW(io::load_named_model("jsbsim:ah1s"), io::InputError);
+}

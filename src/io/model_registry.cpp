@@ -10,6 +10,11 @@
 
 #include "tss/io/input_error.hpp"
 #include "tss/io/model_file.hpp"
+#ifdef TSS_WITH_JSBSIM
+#include <cstdlib>
+
+#include "tss/models/jsbsim/jsbsim_model.hpp"
+#endif
 
 namespace tss::io {
 
@@ -110,7 +115,38 @@ std::string builtin_model_list() {
   return list;
 }
 
+namespace {
+// `jsbsim:NAME`: a JSBSim aircraft (the optional adapter, tss/models/jsbsim).
+constexpr const char* kJsbsimPrefix = "jsbsim:";
+bool is_jsbsim_name(const std::string& name) { return name.rfind(kJsbsimPrefix, 0) == 0; }
+
+#ifdef TSS_WITH_JSBSIM
+// The JSBSim tree the aircraft come from: TSS_JSBSIM_ROOT, else the one this was built with.
+std::string jsbsim_root() {
+  const char* root = std::getenv("TSS_JSBSIM_ROOT");
+  return root && *root ? root : TSS_JSBSIM_DEFAULT_ROOT;
+}
+model::jsbsim::JsbsimOptions jsbsim_options(const std::string& name) {
+  model::jsbsim::JsbsimOptions o;
+  o.root_dir = jsbsim_root();
+  o.aircraft = name.substr(std::string(kJsbsimPrefix).size());
+  return o;
+}
+#endif
+
+// Whether `name` is a JSBSim aircraft this build can load.
+bool is_jsbsim_model(const std::string& name) {
+#ifdef TSS_WITH_JSBSIM
+  return is_jsbsim_name(name) && jsbsim_options(name).is_valid();
+#else
+  (void)name;
+  return false;
+#endif
+}
+}  // namespace
+
 bool is_builtin_model(const std::string& name) {
+  if (is_jsbsim_model(name)) return true;
   for (const auto& n : builtin_model_names()) {
     if (n == name) return true;
   }
@@ -143,6 +179,18 @@ bool is_model_source_file(const std::string& path) {
 
 ModelSource load_builtin_source(const std::string& name) {
   if (!is_builtin_model(name)) {
+    if (is_jsbsim_name(name)) {
+#ifdef TSS_WITH_JSBSIM
+      std::string why;
+      jsbsim_options(name).is_valid(&why);
+      throw InputError(name, 0, "JSBSim aircraft '" + name + "': " + why + " (TSS_JSBSIM_ROOT)");
+#else
+      throw InputError(name, 0,
+                       "'" + name +
+                           "' is a JSBSim aircraft: this build has no JSBSim adapter "
+                           "(scripts/setup-jsbsim, then configure with -DTSS_WITH_JSBSIM=ON)");
+#endif
+    }
     throw InputError(name, 0,
                      "unknown built-in model '" + name + "' (known: " + builtin_model_list() + ")");
   }
@@ -150,10 +198,19 @@ ModelSource load_builtin_source(const std::string& name) {
   // of the cost of reading a maneuver (the fuzzer reads thousands).
   static std::mutex mutex;
   static std::map<std::string, ModelSource> parsed;
-  const std::string path = data_directory() + "/models/" + name + ".yaml";
+  const std::string path =
+      is_jsbsim_name(name) ? name : data_directory() + "/models/" + name + ".yaml";
   const std::lock_guard<std::mutex> lock(mutex);
   const auto found = parsed.find(path);
   if (found != parsed.end()) return found->second;
+#ifdef TSS_WITH_JSBSIM
+  if (is_jsbsim_name(name)) {  // loaded once per process: its copies share one FGFDMExec
+    return parsed
+        .emplace(path, ModelSource{FunctionModelSource{
+                           model::jsbsim::make_jsbsim_model(jsbsim_options(name))}})
+        .first->second;
+  }
+#endif
   return parsed.emplace(path, load_model_source_file(path)).first->second;
 }
 

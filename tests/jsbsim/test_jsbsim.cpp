@@ -1,0 +1,149 @@
+// The JSBSim adapter (tss/models/jsbsim, built with TSS_WITH_JSBSIM) on JSBSim's AH-1S: the
+// library's trim against the aircraft's own trim tables (Systems/steady_flight_data.xml, made
+// by JSBSim itself with the rotor speed dictated, as the adapter holds it), a settled
+// derivative that repeats, a settle that cannot converge said so, the name jsbsim:ah1s through
+// the registry, a maneuver file and the command, and a short hop (0.5 m over 4 s) flown by TSS.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "tss/core/units.hpp"
+#include "tss/io/input_error.hpp"
+#include "tss/io/maneuver_file.hpp"
+#include "tss/io/model_registry.hpp"
+#include "tss/io/solve_maneuver.hpp"
+#include "tss/models/compiled_models.hpp"
+#include "tss/models/jsbsim/jsbsim_model.hpp"
+#include "tss/trajectory/maneuvers.hpp"
+
+using namespace tss;
+
+namespace {
+
+constexpr double kFootM = 0.3048;
+
+model::jsbsim::JsbsimOptions ah1s() {
+  model::jsbsim::JsbsimOptions o;
+  o.root_dir = TSS_JSBSIM_DEFAULT_ROOT;
+  return o;
+}
+
+// One loaded AH-1S for the tests that only call it.
+const model::FunctionModel<12>& ah1s_model() {
+  static const auto m = model::jsbsim::make_jsbsim_model(ah1s());
+  return m;
+}
+
+model::TrimRequest level_at_kt(double kt) {
+  model::TrimRequest r{.speed_mps = core::knots_to_mps(kt)};
+  if (kt < 2.0) r.condition = core::ExtraCondition::kHeading;  // sideslip undefined at hover
+  return r;
+}
+
+}  // namespace
+
+TEST(Jsbsim, TheLibrarysTrimAt60ktIsAnEquilibriumOfTheEngine) {
+  const auto t = model::trim(ah1s_model(), level_at_kt(60.0));
+  ASSERT_EQ(t.status, core::SolverStatus::kConverged) << t.message;
+  const auto x_dot = ah1s_model().derivative(t.state, t.control);
+  for (int i = 0; i < 3; ++i) {  // the issue's bounds: 0.01 ft/s^2, 5e-3 rad/s^2
+    EXPECT_LT(std::abs(x_dot(core::kVN + i)) / kFootM, 0.01) << core::kStateNames[i];
+    EXPECT_LT(std::abs(x_dot(core::kP + i)), 5e-3) << core::kStateNames[3 + i];
+  }
+  EXPECT_LT(t.residual_norm, 1e-9);
+  // Every pilot input inside its range.
+  EXPECT_TRUE(ah1s_model().limits().contains(t.control)) << t.control.transpose();
+}
+
+TEST(Jsbsim, RepeatedCallsGiveTheSameDerivativeInAnyOrder) {
+  const auto t = model::trim(ah1s_model(), level_at_kt(60.0));
+  ASSERT_EQ(t.status, core::SolverStatus::kConverged);
+  const auto first = ah1s_model().derivative(t.state, t.control);
+  core::StateVector<double, 12> other = t.state;
+  other(core::kQ) = 0.2;  // a pitching state in between: its hidden states differ
+  const auto between = ah1s_model().derivative(other, t.control + core::Control::Constant(0.1));
+  const auto again = ah1s_model().derivative(t.state, t.control);
+  EXPECT_GT((between - first).cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_LT((again - first).cwiseAbs().maxCoeff(), 1e-10);
+}
+
+TEST(Jsbsim, TrimMatchesTheAircraftsOwnTrimTables) {
+  // The tables were made by JSBSim (2012) for this aircraft at its default atmosphere with the
+  // rotor speed dictated; the library trims the same engine. Tolerance 1e-3 rad (0.06 deg) on
+  // attitude and on each rotor input: measured at most 3e-4 (docs/jsbsim.md), the rest is the
+  // tables' own interpolation and the JSBSim version they were made with.
+  for (const double kt : {0.0, 20.0, 40.0, 60.0, 80.0, 100.0, 120.0, 140.0}) {
+    const auto table = model::jsbsim::table_trim(ah1s(), kt);
+    ASSERT_TRUE(table.available);
+    const auto t = model::trim(ah1s_model(), level_at_kt(kt));
+    ASSERT_EQ(t.status, core::SolverStatus::kConverged) << kt << " kt: " << t.message;
+    EXPECT_NEAR(t.state(core::kPhi), table.phi_rad, 1e-3) << kt << " kt";
+    EXPECT_NEAR(t.state(core::kTheta), table.theta_rad, 1e-3) << kt << " kt";
+    const auto rotor = model::jsbsim::rotor_controls_rad(ah1s(), t.state, t.control);
+    for (int i = 0; i < core::kControlSize; ++i)
+      EXPECT_NEAR(rotor(i), table.rotor_controls_rad(i), 1e-3) << kt << " kt, input " << i;
+  }
+}
+
+TEST(Jsbsim, ASettleThatDoesNotConvergeIsAnAbortedRunWithTheReason) {
+  auto o = ah1s();
+  o.max_settle_runs = 3;  // the hidden states need about 90 runs at 1/30 s
+  const auto impatient = model::jsbsim::make_jsbsim_model(o);
+  const auto converged = model::trim(ah1s_model(), level_at_kt(60.0));
+  try {
+    impatient.derivative(converged.state, converged.control);
+    FAIL() << "an unsettled derivative was returned";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("did not settle in 3 runs"), std::string::npos)
+        << e.what();
+  }
+  // And a solve with it ends aborted, saying so.
+  const auto hop = trajectory::make_trajectory(trajectory::HurdleHop{});
+  const auto r = inverse::solve(impatient, *hop, {core::ExtraCondition::kSideslip, 0.0}, {});
+  EXPECT_EQ(r.status, core::SolverStatus::kAborted);
+  EXPECT_NE(r.message.find("did not settle"), std::string::npos) << r.message;
+}
+
+TEST(Jsbsim, TheNameJsbsimAh1sFliesAShortHurdleHopByTss) {
+  ASSERT_TRUE(io::is_builtin_model("jsbsim:ah1s"));
+  EXPECT_FALSE(io::is_builtin_model("jsbsim:no_such_aircraft"));
+  const std::string text = R"(name: short hop on the AH-1S
+model: {builtin: "jsbsim:ah1s"}
+trajectory: {kind: hurdle_hop, speed: 30.87, height: 0.5, start: 1, hop_duration: 4, duration: 6}
+constraint: {sideslip_deg: 0}
+)";
+  const io::Maneuver m = io::parse_maneuver(text, "short_hop.yaml", ".", {});
+  EXPECT_EQ(m.model.name(), "JSBSim ah1s");
+  const io::FlownManeuver flown = io::solve_maneuver(m);
+  ASSERT_TRUE(flown.result.ok()) << flown.result.message;
+  EXPECT_LT(flown.result.metrics.max_position_error_m, 1.0);
+  for (const auto& u : flown.result.flown.control) EXPECT_TRUE(flown.limits.contains(u));
+
+  try {
+    io::parse_maneuver(R"(model: {builtin: "jsbsim:no_such_aircraft"}
+trajectory: {kind: hurdle_hop}
+)",
+                       "bad.yaml", ".", {});
+    FAIL() << "an unknown JSBSim aircraft was accepted";
+  } catch (const io::InputError& e) {
+    EXPECT_EQ(e.line(), 1);
+    EXPECT_NE(e.message().find("no aircraft/no_such_aircraft under"), std::string::npos)
+        << e.message();
+  }
+}
+
+TEST(Jsbsim, TheCommandTrimsJsbsimAh1s) {
+  const std::string command =
+      std::string(TSS_INVERSE_EXE) + " trim --model jsbsim:ah1s --speed 30.87 --json 2>/dev/null";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  ASSERT_TRUE(pipe);
+  std::string out;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe.get())) out += buffer;
+  EXPECT_EQ(out.rfind("{", 0), 0u) << out;  // JSON alone: JSBSim's banner kept quiet
+  EXPECT_NE(out.find("\"model\": \"JSBSim ah1s\""), std::string::npos) << out;
+  EXPECT_NE(out.find("\"status\": \"converged\""), std::string::npos) << out;
+}
