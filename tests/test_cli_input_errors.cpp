@@ -216,7 +216,7 @@ std::vector<BadInput> cases() {
        {},
        "m.yaml",
        3,
-       "model.builtin: unknown model 'ah1g'"},
+       "model.builtin: unknown built-in model 'ah1g'"},
       {"UnknownKind",
        with("kind: expression", "kind: loop"),
        {},

@@ -94,9 +94,9 @@ TEST(ManeuverFile, ExpressionErrorsGivePositionOrTime) {
 }
 
 TEST(ManeuverFile, UnknownModelAndKind) {
-  EXPECT_NE(
-      error_of(with("builtin: bo105", "builtin: ah1g")).find("model.builtin: unknown model 'ah1g'"),
-      std::string::npos);
+  EXPECT_NE(error_of(with("builtin: bo105", "builtin: ah1g"))
+                .find("model.builtin: unknown built-in model 'ah1g'"),
+            std::string::npos);
   EXPECT_NE(
       error_of(with("kind: expression", "kind: loop")).find("trajectory.kind: unknown kind 'loop'"),
       std::string::npos);

@@ -45,6 +45,27 @@ std::vector<tss::io::Override> to_overrides(
   return overrides;
 }
 
+// Runs f, an input problem (io::InputError) becoming std::invalid_argument (Python's
+// ValueError) with the command's words.
+template <class F>
+auto input_errors_as_value_errors(F&& f) {
+  try {
+    return f();
+  } catch (const tss::io::InputError& e) {
+    throw std::invalid_argument(std::string("error: ") + e.what());
+  }
+}
+
+// Runs f(source) on a Python model (python_model.hpp): the source is built with the GIL held
+// (it reads the adapter), f runs without it (the model's calls take it back). `source` is
+// declared before `release`, so that it lets go of the Python callables with the GIL held.
+template <class F>
+auto with_python_model(const nb::object& model, F&& f) {
+  const tss::io::ModelSource source = tss::python::python_model_source(model);
+  nb::gil_scoped_release release;
+  return f(source);
+}
+
 std::unique_ptr<Run> solve(const std::string& text, const std::string& label,
                            const std::string& base_directory,
                            const std::vector<std::pair<std::string, std::string>>& overrides) {
@@ -60,12 +81,10 @@ std::string min_time_json(const std::string& text, const std::string& label,
   tss::io::AgilityOptions options;
   options.relative_tolerance = relative_tolerance;
   options.max_factor = max_factor;
-  try {
+  return input_errors_as_value_errors([&] {
     return tss::io::agility_json(tss::io::find_agility_boundary(text, label, base_directory,
                                                                 to_overrides(overrides), options));
-  } catch (const tss::io::InputError& e) {
-    throw std::invalid_argument(std::string("error: ") + e.what());
-  }
+  });
 }
 
 // The C++ path of solve() timed in C++ alone, n times: the reference of the overhead benchmark.
@@ -88,74 +107,64 @@ tss::env::Environment environment_of(const std::string& environment_yaml) {
 
 std::pair<std::string, bool> trim_json(const std::string& model, double speed_mps, bool interpolate,
                                        const std::string& environment_yaml) {
-  try {
+  return input_errors_as_value_errors([&] {
     const auto selection = interpolate ? tss::model::ConditionSelection::kInterpolate
                                        : tss::model::ConditionSelection::kNearest;
     const auto report = tss::io::trim_report(tss::io::load_named_model(model), speed_mps, selection,
                                              environment_of(environment_yaml));
-    return {report.json, report.converged};
-  } catch (const tss::io::InputError& e) {
-    throw std::invalid_argument(std::string("error: ") + e.what());
-  }
+    return std::pair{report.json, report.converged};
+  });
 }
 
 std::pair<std::string, bool> analysis_json(const std::string& target, double speed_mps,
                                            bool heading, const std::string& environment_yaml) {
-  try {
+  return input_errors_as_value_errors([&] {
     const auto report =
         tss::io::analysis_report(target, speed_mps, heading, environment_of(environment_yaml));
-    return {report.json, report.converged};
-  } catch (const tss::io::InputError& e) {
-    throw std::invalid_argument(std::string("error: ") + e.what());
-  }
+    return std::pair{report.json, report.converged};
+  });
 }
 
-// The same with a Python model (python_model.hpp): the model is built with the GIL held (it
-// reads the adapter), the work runs without it (the model's calls take it back). `source` is
-// declared before `release`, so that it lets go of the Python callables with the GIL held.
+// The same with a Python model (with_python_model above).
 std::unique_ptr<Run> solve_with_model(
     const std::string& text, const std::string& label, const std::string& base_directory,
     const std::vector<std::pair<std::string, std::string>>& overrides, const nb::object& model) {
-  const tss::io::ModelSource source = tss::python::python_model_source(model);
-  nb::gil_scoped_release release;
-  return std::make_unique<Run>(
-      tss::python::solve_maneuver(text, label, base_directory, to_overrides(overrides), &source));
+  return with_python_model(model, [&](const tss::io::ModelSource& source) {
+    return std::make_unique<Run>(
+        tss::python::solve_maneuver(text, label, base_directory, to_overrides(overrides), &source));
+  });
 }
 
 void check_with_model(const std::string& text, const std::string& label,
                       const std::string& base_directory,
                       const std::vector<std::pair<std::string, std::string>>& overrides,
                       const nb::object& model) {
-  const tss::io::ModelSource source = tss::python::python_model_source(model);
-  nb::gil_scoped_release release;
-  tss::python::parse_or_throw(text, label, base_directory, to_overrides(overrides), &source);
+  with_python_model(model, [&](const tss::io::ModelSource& source) {
+    tss::python::parse_or_throw(text, label, base_directory, to_overrides(overrides), &source);
+  });
 }
 
 std::pair<std::string, bool> trim_json_with_model(const nb::object& model, double speed_mps,
                                                   const std::string& environment_yaml) {
-  const tss::io::ModelSource source = tss::python::python_model_source(model);
-  nb::gil_scoped_release release;
-  try {
-    const auto report =
-        tss::io::trim_report(source, speed_mps, {}, environment_of(environment_yaml));
-    return {report.json, report.converged};
-  } catch (const tss::io::InputError& e) {
-    throw std::invalid_argument(std::string("error: ") + e.what());
-  }
+  return with_python_model(model, [&](const tss::io::ModelSource& source) {
+    return input_errors_as_value_errors([&] {
+      const auto report =
+          tss::io::trim_report(source, speed_mps, {}, environment_of(environment_yaml));
+      return std::pair{report.json, report.converged};
+    });
+  });
 }
 
 std::pair<std::string, bool> analysis_json_with_model(const nb::object& model, double speed_mps,
                                                       bool heading,
                                                       const std::string& environment_yaml) {
-  const tss::io::ModelSource source = tss::python::python_model_source(model);
-  nb::gil_scoped_release release;
-  try {
-    const auto report =
-        tss::io::analysis_report(source, speed_mps, heading, environment_of(environment_yaml));
-    return {report.json, report.converged};
-  } catch (const tss::io::InputError& e) {
-    throw std::invalid_argument(std::string("error: ") + e.what());
-  }
+  return with_python_model(model, [&](const tss::io::ModelSource& source) {
+    return input_errors_as_value_errors([&] {
+      const auto report =
+          tss::io::analysis_report(source, speed_mps, heading, environment_of(environment_yaml));
+      return std::pair{report.json, report.converged};
+    });
+  });
 }
 
 // Seconds for `calls` derivatives of `any` at (x, u): the benchmark of a Python model's

@@ -277,17 +277,9 @@ void parse_model_section(const Context& c, const YAML::Node& node, const ModelSo
       m.model = load_model_source_file(existing_file(c, node["file"], "model.file"));
     } else {
       const std::string name = node["builtin"] ? node["builtin"].Scalar() : "bo105";
-      if (!is_builtin_model(name) && name.rfind("jsbsim:", 0) == 0) {
-        try {  // the registry says why (no adapter in this build, no such aircraft)
-          load_builtin_source(name);
-        } catch (const InputError& e) {
-          c.r.fail(node["builtin"], "model.builtin: " + e.message());
-        }
-      }
-      if (!is_builtin_model(name)) {
-        c.r.fail(node["builtin"], "model.builtin: unknown model '" + name +
-                                      "' (known: " + builtin_model_list() + ")");
-      }
+      // The registry says why (unknown, no JSBSim adapter in this build, no such aircraft).
+      const std::string problem = builtin_model_problem(name);
+      if (!problem.empty()) c.r.fail(node["builtin"], "model.builtin: " + problem);
       m.model = load_builtin_source(name);
     }
   } catch (const InputError& e) {

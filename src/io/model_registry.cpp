@@ -177,23 +177,29 @@ bool is_model_source_file(const std::string& path) {
   return k.kind_given ? true : is_model_file(path);
 }
 
-ModelSource load_builtin_source(const std::string& name) {
-  if (!is_builtin_model(name)) {
-    if (is_jsbsim_name(name)) {
+bool names_builtin_model(const std::string& name) {
+  return is_jsbsim_name(name) || is_builtin_model(name);
+}
+
+std::string builtin_model_problem(const std::string& name) {
+  if (is_builtin_model(name)) return "";
+  if (is_jsbsim_name(name)) {
 #ifdef TSS_WITH_JSBSIM
-      std::string why;
-      jsbsim_options(name).is_valid(&why);
-      throw InputError(name, 0, "JSBSim aircraft '" + name + "': " + why + " (TSS_JSBSIM_ROOT)");
+    std::string why;
+    jsbsim_options(name).is_valid(&why);
+    return "JSBSim aircraft '" + name + "': " + why + " (TSS_JSBSIM_ROOT)";
 #else
-      throw InputError(name, 0,
-                       "'" + name +
-                           "' is a JSBSim aircraft: this build has no JSBSim adapter "
-                           "(scripts/setup-jsbsim, then configure with -DTSS_WITH_JSBSIM=ON)");
+    return "'" + name +
+           "' is a JSBSim aircraft: this build has no JSBSim adapter (scripts/setup-jsbsim, then "
+           "configure with -DTSS_WITH_JSBSIM=ON)";
 #endif
-    }
-    throw InputError(name, 0,
-                     "unknown built-in model '" + name + "' (known: " + builtin_model_list() + ")");
   }
+  return "unknown built-in model '" + name + "' (known: " + builtin_model_list() + ")";
+}
+
+ModelSource load_builtin_source(const std::string& name) {
+  const std::string problem = builtin_model_problem(name);
+  if (!problem.empty()) throw InputError(name, 0, problem);
   // Parsed once per file and process: every maneuver names one, and parsing the tables is most
   // of the cost of reading a maneuver (the fuzzer reads thousands).
   static std::mutex mutex;

@@ -107,9 +107,8 @@ nlohmann::json modes_json(const std::vector<analysis::Mode>& modes) {
 }  // namespace
 
 ModelSource load_named_model(const std::string& name_or_file) {
-  // jsbsim:NAME: the registry says why it cannot be loaded, when it cannot.
-  if (is_builtin_model(name_or_file) || name_or_file.rfind("jsbsim:", 0) == 0)
-    return load_builtin_source(name_or_file);
+  // A built-in name the build cannot load (jsbsim:NAME): the registry says why.
+  if (names_builtin_model(name_or_file)) return load_builtin_source(name_or_file);
   return load_model_source_file(name_or_file);
 }
 

@@ -40,8 +40,16 @@ struct ModelSource {
 // Every built-in name, in the plug-ins' order ("bo105, lynx, ..." for messages).
 std::vector<std::string> builtin_model_names();
 std::string builtin_model_list();
+// Whether this build can load `name` as a built-in model.
 bool is_builtin_model(const std::string& name);
-// The shipped data/models/NAME.yaml (parsed once per process); InputError if unknown.
+// Whether `name` means a built-in model: one of the names above, or jsbsim:NAME (a JSBSim
+// aircraft, loadable or not), as opposed to a file.
+bool names_builtin_model(const std::string& name);
+// Why `name` cannot be loaded as a built-in model ("unknown built-in model ...", "this build has
+// no JSBSim adapter", "no aircraft/NAME under ..."), or "" when it can.
+std::string builtin_model_problem(const std::string& name);
+// The shipped data/models/NAME.yaml or the JSBSim aircraft (loaded once per process);
+// InputError (builtin_model_problem's words) if it cannot be loaded.
 ModelSource load_builtin_source(const std::string& name);
 // A model file of any plug-in's kind, told apart by its top-level `model:` key.
 ModelSource load_model_source_file(const std::string& path);
