@@ -89,11 +89,13 @@ if(TSS_WITH_JSBSIM)
   target_include_directories(tss_jsbsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(tss_jsbsim_tests PRIVATE
     "TSS_INVERSE_EXE=\"$<TARGET_FILE:tss_inverse_app>\""
+    "TSS_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\""
     "TSS_JSBSIM_DEFAULT_ROOT=\"${TSS_JSBSIM_DIR}/source\"")
   add_dependencies(tss_jsbsim_tests tss_inverse_app)
   tss_set_warnings(tss_jsbsim_tests)
-  # The numbers of docs/jsbsim.md: the trim comparison table, a maneuver flown and replayed.
-  foreach(tool trim_table fly_and_replay)
+  # The numbers of docs/jsbsim.md: the trim comparison table, a maneuver flown and replayed,
+  # the cost of TSS and LO.
+  foreach(tool trim_table fly_and_replay cost_table)
     add_executable(tss_jsbsim_${tool} jsbsim/${tool}.cpp)
     target_link_libraries(tss_jsbsim_${tool} PRIVATE tss_inverse::tss_inverse)
     target_compile_definitions(tss_jsbsim_${tool} PRIVATE

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
@@ -117,6 +118,13 @@ class Aircraft {
                                (fs::path(o.root_dir) / "aircraft").string());
     if (copy_.engine_rpm() > 0.0)
       fdm_.SetPropertyValue("propulsion/engine/x-rpm-dict", copy_.engine_rpm());
+    if (o.unshaped_inputs) {  // the values rotor_control.xml calls unmodified input
+      for (const auto& [property, unmodified] : {std::pair{"fcs/adj/center-sensitivity", 1.0},
+                                                 std::pair{"fcs/adj/collective-profile", 0.0}}) {
+        if (fdm_.GetPropertyManager()->HasNode(property))
+          fdm_.SetPropertyValue(property, unmodified);
+      }
+    }
   }
 
   const JsbsimOptions& options() const { return options_; }
@@ -213,11 +221,18 @@ bool JsbsimOptions::is_valid(std::string* why) const {
   if (max_settle_runs < 3) return fail("max_settle_runs: at least 3");
   if (!(settle_tolerance > 0.0)) return fail("settle_tolerance: must be positive");
   if (!std::isfinite(altitude_of_origin_ft)) return fail("altitude_of_origin_ft: not finite");
+  if (!input_min.allFinite() || !input_max.allFinite() ||
+      !(input_min.array() < input_max.array()).all())
+    return fail("input_min, input_max: finite, each minimum below its maximum");
   return true;
 }
 
-TableTrim table_trim(const JsbsimOptions& options, double speed_kt) {
-  Aircraft aircraft(options);
+namespace {
+// The tables' trim read from an aircraft loaded for that alone (enabling the tables changes what
+// its control system makes of the pilot's inputs).
+TableTrim table_trim_of(Aircraft& aircraft, double speed_kt) {
+  const std::lock_guard<std::mutex> lock(aircraft.mutex());
+  const JsbsimOptions& options = aircraft.options();
   auto& fdm = aircraft.fdm();
   TableTrim t;
   // The AH-1S's steady-flight-data system adds its tables' trim to the pilot's inputs.
@@ -243,11 +258,35 @@ TableTrim table_trim(const JsbsimOptions& options, double speed_kt) {
   return t;
 }
 
+}  // namespace
+
+TableTrim table_trim(const JsbsimOptions& options, double speed_kt) {
+  Aircraft aircraft(options);
+  return table_trim_of(aircraft, speed_kt);
+}
+
 core::Control rotor_controls_rad(const JsbsimOptions& options,
                                  const core::StateVector<double, 12>& x, const core::Control& u) {
   Aircraft aircraft(options);
   aircraft.derivative(x, u);
   return aircraft.rotor_controls_rad();
+}
+
+std::vector<std::vector<double>> settled_properties(const JsbsimOptions& options,
+                                                    const std::vector<StateAndControls>& points,
+                                                    const std::vector<std::string>& names) {
+  Aircraft aircraft(options);
+  for (const auto& n : names) {
+    if (!aircraft.fdm().GetPropertyManager()->HasNode(n))
+      throw std::invalid_argument("JSBSim " + options.aircraft + ": no property '" + n + "'");
+  }
+  std::vector<std::vector<double>> values;
+  for (const auto& p : points) {
+    aircraft.derivative(p.state, p.controls);
+    auto& row = values.emplace_back();
+    for (const auto& n : names) row.push_back(aircraft.fdm().GetPropertyValue(n));
+  }
+  return values;
 }
 
 Replay replay(const JsbsimOptions& options, const core::StateVector<double, 12>& x0,
@@ -257,15 +296,23 @@ Replay replay(const JsbsimOptions& options, const core::StateVector<double, 12>&
   aircraft.derivative(x0, controls(0.0));  // the initial condition, hidden states settled
   auto& fdm = aircraft.fdm();
   fdm.Setdt(step_s);
+  // North and east from the start by the geocentric latitude and longitude on the sphere of
+  // the start's radius (JSBSim's distance-from-start properties are great-circle distances,
+  // without sign); over a few km that is the flat Earth of the library within 1e-5.
   const double h0_ft = fdm.GetPropertyValue("position/h-sl-ft");
+  const double lat0 = fdm.GetPropertyValue("position/lat-gc-rad");
+  const double lon0 = fdm.GetPropertyValue("position/long-gc-rad");
+  const double radius_m = fdm.GetPropertyValue("position/radius-to-vehicle-ft") * kFootM;
   Replay r;
   const auto steps = static_cast<long>(std::llround(duration_s / step_s));
   for (long k = 0; k <= steps; ++k) {
     const double t = static_cast<double>(k) * step_s;
     r.time_s.push_back(t);
+    const double lat = fdm.GetPropertyValue("position/lat-gc-rad");
+    const double lon = fdm.GetPropertyValue("position/long-gc-rad");
     r.position_NED_m.emplace_back(
-        x0(core::kRN) + fdm.GetPropertyValue("position/distance-from-start-lat-mt"),
-        x0(core::kRE) + fdm.GetPropertyValue("position/distance-from-start-lon-mt"),
+        x0(core::kRN) + (lat - lat0) * radius_m,
+        x0(core::kRE) + (lon - lon0) * radius_m * std::cos(lat0),
         x0(core::kRD) - (fdm.GetPropertyValue("position/h-sl-ft") - h0_ft) * kFootM);
     if (k == steps) break;
     const core::Control u = controls(t);
@@ -280,13 +327,20 @@ FunctionModel<12> make_jsbsim_model(const JsbsimOptions& options) {
   std::string why;
   if (!options.is_valid(&why)) throw std::invalid_argument("JSBSim model: " + why);
   auto aircraft = std::make_shared<Aircraft>(options);
-  ControlLimits limits;  // every pilot input -1..1, no rate limit (the FCS has lags, not rates)
-  limits.min = core::Control::Constant(-1.0);
-  limits.max = core::Control::Constant(1.0);
-  // Trim starts from the aircraft's own tables at the speed, when it has them.
-  auto guess = [options](double speed_mps) {
+  ControlLimits limits;  // no rate limit: the control system has lags, not rate limits
+  limits.min = options.input_min;
+  limits.max = options.input_max;
+  // Trim starts from the aircraft's own tables at the speed, when it has them: read from a
+  // second copy, loaded at the first trim and kept for the next.
+  auto tables = std::make_shared<std::optional<Aircraft>>();
+  auto tables_mutex = std::make_shared<std::mutex>();
+  auto guess = [options, tables, tables_mutex](double speed_mps) {
+    {
+      const std::lock_guard<std::mutex> lock(*tables_mutex);
+      if (!tables->has_value()) tables->emplace(options);
+    }
     TrimGuess<12> g;
-    const TableTrim t = table_trim(options, speed_mps * 3600.0 / 1852.0);
+    const TableTrim t = table_trim_of(**tables, speed_mps * 3600.0 / 1852.0);
     if (t.available) {
       g.phi_rad = t.phi_rad;
       g.theta_rad = t.theta_rad;

@@ -2,11 +2,15 @@
 // JSBSim's own time stepping (not the settle-loop derivative): how far that flight stays on
 // the path. docs/jsbsim.md's numbers:
 //   build/jsbsim-release/tests/tss_jsbsim_fly_and_replay MANEUVER.yaml [KEY=VALUE ...]
+//       [--properties=NAME,NAME,...]
 // (overrides as the command's --set: solver.method=lo, solver.lo_solver=slsqp, ...).
+// --properties: JSBSim's properties along the flown path, settled, every 0.25 s (what the
+// aircraft's own functions make of the flight: docs/jsbsim.md's look at the hurdle-hop).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -19,14 +23,45 @@
 
 using namespace tss;
 
+namespace {
+// The properties at the flown points every 0.25 s, one row each.
+void print_properties(const model::jsbsim::JsbsimOptions& options, const sim::Trajectory& f,
+                      const std::vector<std::string>& names) {
+  std::vector<model::jsbsim::StateAndControls> points;
+  std::vector<double> times;
+  for (std::size_t k = 0; k < f.time_s.size(); ++k) {
+    const double quarters = f.time_s[k] / 0.25;
+    if (std::abs(quarters - std::round(quarters)) > 1e-9) continue;
+    points.push_back({f.state[k], f.control[k]});
+    times.push_back(f.time_s[k]);
+  }
+  const auto values = model::jsbsim::settled_properties(options, points, names);
+  std::printf("t_s");
+  for (const auto& n : names) std::printf(" %s", n.c_str());
+  std::printf("\n");
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    std::printf("%.2f", times[k]);
+    for (double v : values[k]) std::printf(" %.6g", v);
+    std::printf("\n");
+  }
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s MANEUVER.yaml [KEY=VALUE ...]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s MANEUVER.yaml [KEY=VALUE ...] [--properties=A,B,...]\n",
+                 argv[0]);
     return 2;
   }
   std::vector<io::Override> overrides;
+  std::vector<std::string> properties;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
+    if (a.rfind("--properties=", 0) == 0) {
+      std::stringstream list(a.substr(std::string("--properties=").size()));
+      for (std::string name; std::getline(list, name, ',');) properties.push_back(name);
+      continue;
+    }
     const auto eq = a.find('=');
     if (eq == std::string::npos) return 2;
     overrides.push_back({a.substr(0, eq), a.substr(eq + 1)});
@@ -38,6 +73,7 @@ int main(int argc, char** argv) {
     const double cpu_s = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
     const auto& r = flown.result;
     std::printf("%s\n", inverse::summary_line(r, m.name, flown.model_name, cpu_s).c_str());
+    if (!r.ok()) std::printf("%s\n", r.message.c_str());
     if (!io::was_flown(r)) return 1;
     // The replay: JSBSim's own steps of 1/120 s, the flown controls held as the solver held them.
     const auto& f = r.flown;
@@ -49,6 +85,7 @@ int main(int argc, char** argv) {
     model::jsbsim::JsbsimOptions options;
     options.root_dir = TSS_JSBSIM_DEFAULT_ROOT;
     options.aircraft = flown.model_name.substr(std::string("JSBSim ").size());
+    if (!properties.empty()) print_properties(options, f, properties);
     const double duration = f.time_s.back() - f.time_s.front();
     const auto replay =
         model::jsbsim::replay(options, f.state.front(), controls, duration, 1.0 / 120.0);

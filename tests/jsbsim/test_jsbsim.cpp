@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <numbers>
 #include <string>
 
 #include "tss/core/units.hpp"
@@ -146,4 +147,62 @@ TEST(Jsbsim, TheCommandTrimsJsbsimAh1s) {
   EXPECT_EQ(out.rfind("{", 0), 0u) << out;  // JSON alone: JSBSim's banner kept quiet
   EXPECT_NE(out.find("\"model\": \"JSBSim ah1s\""), std::string::npos) << out;
   EXPECT_NE(out.find("\"status\": \"converged\""), std::string::npos) << out;
+}
+
+TEST(Jsbsim, PilotInputsMapLinearlyOntoTheRotorInputsOfTheAircraftFile) {
+  // rotor_control.xml's gains and biases, unshaped (JsbsimOptions::unshaped_inputs): collective
+  // 0.22 x + 0.14 rad, longitudinal 0.125 x + 0.02 rad. With the file's joystick shaping on,
+  // x = 0.25 would give 0.22 * 0.367 + 0.14 (its S-profile) and 0.125 * 0.125 + 0.02
+  // (sgn(x)|x|^1.5): the assertions tell the two apart.
+  const auto t = model::trim(ah1s_model(), level_at_kt(60.0));
+  ASSERT_EQ(t.status, core::SolverStatus::kConverged);
+  for (const double x : {0.0, 0.25, 1.0}) {
+    core::Control u = t.control;
+    u(core::kDeltaC) = x;
+    u(core::kDeltaB) = x;
+    const auto rotor = model::jsbsim::rotor_controls_rad(ah1s(), t.state, u);
+    EXPECT_NEAR(rotor(2), 0.22 * x + 0.14, 1e-9) << "collective at " << x;
+    EXPECT_NEAR(rotor(1), 0.125 * x + 0.02, 1e-9) << "longitudinal at " << x;
+  }
+  // The collective's range is 0..1: the model's limits, the rotor's 0.14..0.36 rad.
+  EXPECT_EQ(ah1s_model().limits().min(core::kDeltaC), 0.0);
+  EXPECT_EQ(ah1s_model().limits().max(core::kDeltaC), 1.0);
+}
+
+TEST(Jsbsim, ThePapersHurdleHopStopsAtTheCollectivesLowerStop) {
+  // docs/jsbsim.md: the 40 m hop's push-over asks for 0.65 g at about 14 s; the AH-1S's
+  // collective reaches its lowest pitch (0.14 rad) first. Before that the path is followed.
+  const io::Maneuver m =
+      io::load_maneuver_file(std::string(TSS_SOURCE_DIR) + "/examples/jsbsim/hurdle_hop_ah1s.yaml");
+  const io::FlownManeuver flown = io::solve_maneuver(m);
+  const auto& r = flown.result;
+  ASSERT_EQ(r.status, core::SolverStatus::kSaturated) << r.message;
+  EXPECT_EQ(r.failed_control, core::kDeltaC);
+  EXPECT_EQ(r.failed_limit, inverse::LimitKind::kPosition);
+  EXPECT_GT(r.failure_time_s, 13.0);
+  EXPECT_LT(r.failure_time_s, 15.0);
+  EXPECT_LT(r.flown.control.back()(core::kDeltaC), 0.05);  // at the lower stop, not the upper
+  EXPECT_LT(r.metrics.max_position_error_m, 1.0);
+  for (const auto& u : r.flown.control) EXPECT_TRUE(flown.limits.contains(u));
+}
+
+TEST(Jsbsim, AReplayOfTheTrimFliesStraightOnInAnyDirection) {
+  // The 60 kt trim turned to fly south-west, its controls held for 3 s through JSBSim's own
+  // steps: the replay's north-east-down positions go along the velocity (west and south are
+  // negative: the replay's positions keep their sign).
+  const auto t = model::trim(ah1s_model(), level_at_kt(60.0));
+  ASSERT_EQ(t.status, core::SolverStatus::kConverged);
+  auto x0 = t.state;
+  const double heading = -0.75 * std::numbers::pi;  // south-west
+  const double speed = std::hypot(t.state(core::kVN), t.state(core::kVE));
+  x0(core::kPsi) += heading - std::atan2(t.state(core::kVE), t.state(core::kVN));
+  x0(core::kVN) = speed * std::cos(heading);
+  x0(core::kVE) = speed * std::sin(heading);
+  const auto replay = model::jsbsim::replay(
+      ah1s(), x0, [&](double) { return t.control; }, 3.0, 1.0 / 120.0);
+  const core::Vector3<double> expected =
+      core::position_I(x0) +
+      3.0 * core::Vector3<double>(x0(core::kVN), x0(core::kVE), x0(core::kVD));
+  EXPECT_LT((replay.position_NED_m.back() - expected).norm(), 0.5)
+      << replay.position_NED_m.back().transpose() << " expected " << expected.transpose();
 }

@@ -1,5 +1,7 @@
 // The AH-1S trimmed by the library beside the aircraft's own trim tables, as the markdown table
 // of docs/jsbsim.md: build/jsbsim-release/tests/tss_jsbsim_trim_table (scripts/setup-jsbsim).
+// The last column is the engine's derivative at the tables' own point (their attitude, their
+// trim commands as the pilot's inputs, level at the speed): how far it is from an equilibrium.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,7 +19,8 @@ int main() {
   const auto ah1s = model::jsbsim::make_jsbsim_model(options);
   std::printf(
       "| kt | trim | phi table / library (deg) | theta | lateral (rad) | longitudinal | collective "
-      "| tail rotor | largest difference (rad) |\n|---|---|---|---|---|---|---|---|---|\n");
+      "| tail rotor | largest difference (rad) | the tables' point: largest acceleration "
+      "(ft/s^2; rad/s^2) |\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (const double kt : {0.0, 20.0, 40.0, 60.0, 80.0, 100.0, 120.0, 140.0}) {
     const auto table = model::jsbsim::table_trim(options, kt);
     model::TrimRequest request{.speed_mps = core::knots_to_mps(kt)};
@@ -34,6 +37,12 @@ int main() {
       std::printf(" | %.4f / %.4f", table.rotor_controls_rad(i), rotor(i));
       largest = std::max(largest, std::abs(rotor(i) - table.rotor_controls_rad(i)));
     }
-    std::printf(" | %.1e |\n", largest);
+    core::StateVector<double, 12> at_table = t.state;
+    at_table(core::kPhi) = table.phi_rad;
+    at_table(core::kTheta) = table.theta_rad;
+    const auto x_dot = ah1s.derivative(at_table, table.controls);
+    const double linear_ft_s2 = x_dot.segment<3>(core::kVN).cwiseAbs().maxCoeff() / 0.3048;
+    const double angular_rad_s2 = x_dot.segment<3>(core::kP).cwiseAbs().maxCoeff();
+    std::printf(" | %.1e | %.3f; %.1e |\n", largest, linear_ft_s2, angular_rad_s2);
   }
 }

@@ -13,7 +13,8 @@
 //
 // The state is the library's 12 rigid-body states in SI units (JSBSim's feet converted); the
 // controls are the pilot's four inputs fcs/aileron-cmd-norm (delta_A), fcs/elevator-cmd-norm
-// (delta_B), fcs/collective-cmd-norm (delta_C) and fcs/rudder-cmd-norm (delta_P), each -1..1.
+// (delta_B), fcs/collective-cmd-norm (delta_C) and fcs/rudder-cmd-norm (delta_P), in the
+// ranges of JsbsimOptions (the AH-1S's: -1..1, the collective 0..1).
 // The main rotor's speed is dictated (a copy of the aircraft with <ExternalRPM> on every rotor
 // that has none, made in a temporary directory and removed with the model), at the rotor
 // files' nominal rpm, as the AH-1S's own trim tables were made. JSBSim's Earth is round and
@@ -34,6 +35,20 @@ struct JsbsimOptions {
   int max_settle_runs = 2000;
   double settle_tolerance = 1e-12;        // largest change of an acceleration, ft/s^2 or rad/s^2
   double altitude_of_origin_ft = 1000.0;  // above sea level at R_D = 0 (the trim table's column)
+  // The simulator's input shaping off: the AH-1S's rotor_control.xml shapes the pilot's inputs
+  // for a joystick's feel (fcs/adj/center-sensitivity 1.5: sgn(x)|x|^1.5 on the cyclic and
+  // pedals, whose slope is zero at centre; fcs/adj/collective-profile 1: an S-shaped table on
+  // the collective) and says 1 and 0 are the unmodified inputs. Set to those (where the aircraft
+  // has the properties), the pilot inputs map linearly onto the same rotor-input ranges: a
+  // zero slope would make the fast problem's Newton step singular where a cyclic input crosses
+  // zero (the paper's side-step diverges there with it on).
+  bool unshaped_inputs = true;
+  // The pilot inputs' ranges (delta_A, delta_B, delta_C, delta_P), the model's control limits.
+  // The AH-1S's (Systems/rotor_control.xml): each channel clips its input to -1..1, but the
+  // collective's 0..1 is its rotor range (0.14..0.36 rad; below 0 the profile table is flat and
+  // unshaped the collective would go under the shaped aircraft's lowest pitch).
+  core::Control input_min{-1.0, -1.0, 0.0, -1.0};
+  core::Control input_max{1.0, 1.0, 1.0, 1.0};
 
   bool is_valid(std::string* why = nullptr) const;
 };
@@ -59,6 +74,18 @@ TableTrim table_trim(const JsbsimOptions& options, double speed_kt);
 // system makes of the pilot's inputs u at state x, settled: what the trim tables list.
 core::Control rotor_controls_rad(const JsbsimOptions& options,
                                  const core::StateVector<double, 12>& x, const core::Control& u);
+
+// Any of JSBSim's properties (names as in its files: "aero/downwash-window-ht", ...) at each
+// (state, pilot inputs) point, settled as the derivative is: what the aircraft's own functions
+// make of the flight, for looking into a run (tss_jsbsim_fly_and_replay --properties).
+// Throws std::invalid_argument naming a property the aircraft does not have.
+struct StateAndControls {
+  core::StateVector<double, 12> state;
+  core::Control controls;
+};
+std::vector<std::vector<double>> settled_properties(const JsbsimOptions& options,
+                                                    const std::vector<StateAndControls>& points,
+                                                    const std::vector<std::string>& names);
 
 // JSBSim flying a control history by its own time stepping (not the settle-loop derivative):
 // from x0 (its hidden states settled there first), with the pilot's inputs controls(t) held
