@@ -153,14 +153,6 @@ class Aircraft {
     return x_dot;
   }
 
-  // Rotor inputs of the last derivative (after the control system), rad.
-  core::Control rotor_controls_rad() {
-    core::Control c;
-    for (int i = 0; i < core::kControlSize; ++i)
-      c(i) = fdm_.GetPropertyValue(kRotorProperty[static_cast<std::size_t>(i)]);
-    return c;
-  }
-
   void set_state(const core::StateVector<double, 12>& x) {
     auto ic = fdm_.GetIC();
     // Angles first: the NED velocity set after them is kept as given.
@@ -265,13 +257,6 @@ TableTrim table_trim(const JsbsimOptions& options, double speed_kt) {
   return table_trim_of(aircraft, speed_kt);
 }
 
-core::Control rotor_controls_rad(const JsbsimOptions& options,
-                                 const core::StateVector<double, 12>& x, const core::Control& u) {
-  Aircraft aircraft(options);
-  aircraft.derivative(x, u);
-  return aircraft.rotor_controls_rad();
-}
-
 std::vector<std::vector<double>> settled_properties(const JsbsimOptions& options,
                                                     const std::vector<StateAndControls>& points,
                                                     const std::vector<std::string>& names) {
@@ -287,6 +272,15 @@ std::vector<std::vector<double>> settled_properties(const JsbsimOptions& options
     for (const auto& n : names) row.push_back(aircraft.fdm().GetPropertyValue(n));
   }
   return values;
+}
+
+core::Control rotor_controls_rad(const JsbsimOptions& options,
+                                 const core::StateVector<double, 12>& x, const core::Control& u) {
+  const auto row =
+      settled_properties(options, {{x, u}},
+                         std::vector<std::string>(kRotorProperty.begin(), kRotorProperty.end()))
+          .front();
+  return Eigen::Map<const core::Control>(row.data());
 }
 
 Replay replay(const JsbsimOptions& options, const core::StateVector<double, 12>& x0,

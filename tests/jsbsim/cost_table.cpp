@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "tool_arguments.hpp"
 #include "tss/core/solver_status.hpp"
 #include "tss/io/input_error.hpp"
 #include "tss/io/maneuver_file.hpp"
@@ -85,9 +86,9 @@ int main(int argc, char** argv) {
   std::vector<io::Override> overrides;
   for (int i = 3; i < argc; ++i) {
     const std::string a = argv[i];
-    const auto eq = a.find('=');
-    if (eq == std::string::npos) return 2;
-    overrides.push_back({a.substr(0, eq), a.substr(eq + 1)});
+    const auto o = jsbsim_tools::override_of(a);
+    if (!o) return 2;
+    overrides.push_back(*o);
   }
   try {
     const double duration_s = io::load_maneuver_file(file, overrides).trajectory->duration_s();

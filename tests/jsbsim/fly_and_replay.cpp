@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "tool_arguments.hpp"
 #include "tss/inverse/summary.hpp"
 #include "tss/io/input_error.hpp"
 #include "tss/io/maneuver_file.hpp"
@@ -62,9 +63,9 @@ int main(int argc, char** argv) {
       for (std::string name; std::getline(list, name, ',');) properties.push_back(name);
       continue;
     }
-    const auto eq = a.find('=');
-    if (eq == std::string::npos) return 2;
-    overrides.push_back({a.substr(0, eq), a.substr(eq + 1)});
+    const auto o = jsbsim_tools::override_of(a);
+    if (!o) return 2;
+    overrides.push_back(*o);
   }
   try {
     const io::Maneuver m = io::load_maneuver_file(argv[1], overrides);

@@ -41,7 +41,7 @@ int main() {
     at_table(core::kPhi) = table.phi_rad;
     at_table(core::kTheta) = table.theta_rad;
     const auto x_dot = ah1s.derivative(at_table, table.controls);
-    const double linear_ft_s2 = x_dot.segment<3>(core::kVN).cwiseAbs().maxCoeff() / 0.3048;
+    const double linear_ft_s2 = x_dot.segment<3>(core::kVN).cwiseAbs().maxCoeff() / 0.3048;  // ft
     const double angular_rad_s2 = x_dot.segment<3>(core::kP).cwiseAbs().maxCoeff();
     std::printf(" | %.1e | %.3f; %.1e |\n", largest, linear_ft_s2, angular_rad_s2);
   }
