@@ -35,6 +35,7 @@ set(TSS_TEST_SOURCES
   test_hq_metrics.cpp
   test_mte_standard.cpp
   test_mte_flights.cpp
+  test_method_agreement.cpp
   test_environment.cpp
   test_environment_flights.cpp
   test_power.cpp
@@ -62,7 +63,8 @@ set_source_files_properties(test_cli.cpp test_cli_input_errors.cpp test_properti
   PROPERTIES COMPILE_DEFINITIONS
   "TSS_INVERSE_EXE=\"$<TARGET_FILE:tss_inverse_app>\";TSS_DATA=\"${PROJECT_SOURCE_DIR}/data\"")
 # The MTE flights read the shipped course files of examples/mte.
-set_source_files_properties(test_mte_flights.cpp test_environment_flights.cpp test_power.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(test_mte_flights.cpp test_method_agreement.cpp test_environment_flights.cpp
+  test_power.cpp PROPERTIES COMPILE_DEFINITIONS
   "TSS_DATA=\"${PROJECT_SOURCE_DIR}/data\"")
 add_dependencies(tss_tests tss_inverse_app)
 gtest_discover_tests(tss_tests DISCOVERY_TIMEOUT 60

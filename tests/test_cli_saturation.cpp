@@ -196,7 +196,12 @@ TEST(CliSaturation, LoAndIntegrationHoldTheSameWayAndReportIt) {
   for (const std::string method : {"lo", "integration"}) {
     const auto r = run("'" + path + "' --method " + method + " -o hop.csv --report r.json",
                        "sat_hop_" + method);
-    ASSERT_EQ(r.exit_code, 0) << r.output;
+    // Flown to the end inside the limits; where the held flight is not back on the path by
+    // then, the run says so (exit 3; it was exit 0 on 4cfc282, 45 m off at the end).
+    ASSERT_TRUE(r.exit_code == 0 ||
+                (r.exit_code == 3 &&
+                 r.output.find("hold: not back on the path by the end") != std::string::npos))
+        << r.output;
     const Csv csv = read_csv(r.dir / "hop.csv");
     EXPECT_NEAR(csv["t"].back(), 25.0, 1e-9);
     expect_rows_within_limits(csv, limits_of(path), false);
@@ -214,7 +219,7 @@ TEST(CliSaturation, LoAndIntegrationHoldTheSameWayAndReportIt) {
 TEST(CliSaturation, ABindingRateLimitOnTheSideStepIsReportedAndTheTargetStillReached) {
   const std::string path = example("side_step_slow_cyclic");
   const auto lim = limits_of(path);
-  ASSERT_NEAR(lim.rate_per_s(tss::core::kDeltaA), tss::core::deg_to_rad(4.0), 1e-15);
+  ASSERT_NEAR(lim.rate_per_s(tss::core::kDeltaA), tss::core::deg_to_rad(2.4), 1e-15);
   const auto r = run("'" + path + "' -o step.csv --report r.json", "sat_side_step");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const Csv csv = read_csv(r.dir / "step.csv");
@@ -271,10 +276,10 @@ TEST(CliSaturation, BadSaturationValuesAreLocatedErrors) {
   }
   {
     std::ofstream(dir / "rate.yaml")
-        << std::string(text).replace(text.find("theta_1c: 4.0"), 13, "theta_1c: -1");
+        << std::string(text).replace(text.find("theta_1c: 2.4"), 13, "theta_1c: -1");
     const auto r = run("'" + (dir / "rate.yaml").string() + "'", "sat_bad_rate");
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_NE(r.output.find("rate.yaml:11:"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("rate.yaml:15:"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("model.control_rate_limits_deg_s.theta_1c: must be positive"),
               std::string::npos)
         << r.output;

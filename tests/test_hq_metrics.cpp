@@ -3,6 +3,7 @@
 // linear control ramp (quickness 1 / duration), a control near a stop.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -121,6 +122,37 @@ TEST(ControlQuickness, LinearRampAndMargin) {
   EXPECT_FALSE(p.meets_rule);
   EXPECT_TRUE(m.margin[core::kDeltaC].meets_rule);
   EXPECT_NEAR(m.margin[core::kDeltaC].smallest, 0.5, 1e-12);
+}
+
+// A control held over 0.0625 s control steps and sampled every 0.03125 s (as a flown run is):
+// delta_A moves 0.01 of travel per step for 16 steps from t = 1 s. Its rate is the change per
+// control step, 0.16 of travel per s; measured between samples it would be twice that.
+TEST(ControlQuickness, RatesArePerControlStepNotPerSample) {
+  const double h = 0.0625, sample = h / 2;
+  sim::Trajectory f;
+  for (int k = 0; k * sample <= 4.0 + 1e-12; ++k) {
+    const double t = k * sample;
+    const int step = static_cast<int>(std::floor(t / h + 1e-9));
+    const int moved = std::clamp(step - 16, 0, 16);  // steps since t = 1 s
+    core::Control u = core::Control::Constant(0.5);
+    u(core::kDeltaA) = 0.3 + 0.01 * moved;
+    f.push_back(t, core::State::Zero().eval(), u);
+  }
+  mte::ControlSteps steps;
+  steps.fill(h);
+  const auto m = mte::hq_metrics(f, unit_limits(), {}, steps);
+  ASSERT_EQ(m.control[core::kDeltaA].size(), 1u);
+  const auto& q = m.control[core::kDeltaA][0];
+  EXPECT_NEAR(q.change, 0.16, 1e-12);
+  EXPECT_NEAR(q.peak_rate, 0.16, 1e-9);
+  EXPECT_NEAR(q.quickness_1_s(), 1.0, 1e-9);
+  EXPECT_NEAR(q.start_s, 1.0, 1e-12);
+  EXPECT_NEAR(q.end_s, 2.0, 1e-12);
+  // RMS over the 4 s: 16 steps at 0.16 per s for h each: sqrt(0.16^2 * 1 s / 4 s) = 0.08.
+  EXPECT_NEAR(m.rms_rate[core::kDeltaA], 0.08, 1e-9);
+  // Sample by sample (no control step given), the same history reads twice as fast.
+  const auto per_sample = mte::hq_metrics(f, unit_limits());
+  EXPECT_NEAR(per_sample.control[core::kDeltaA][0].peak_rate, 0.32, 1e-9);
 }
 
 TEST(HqOptions, NamesTheBadField) {

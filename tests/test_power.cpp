@@ -199,7 +199,16 @@ TEST(Power, BobUpRunsOutOfPowerInStopAndHoldMode) {
 
   const io::Maneuver held = example("bob_up_power_limited", {{"solver.saturation", "hold"}});
   const auto hold = io::solve_maneuver(held);
-  ASSERT_EQ(hold.result.status, core::SolverStatus::kConverged) << hold.result.message;
+  // The hold holds the power, but the bob-down runs out of it again and the helicopter sinks
+  // through its final hover point: not back on the path by the end, so not ok (it was `ok` on
+  // 4cfc282, 8.3 m off), the whole flight kept.
+  ASSERT_EQ(hold.result.status, core::SolverStatus::kSaturated) << hold.result.message;
+  EXPECT_NE(hold.result.message.find("hold: not back on the path by the end"), std::string::npos)
+      << hold.result.message;
+  EXPECT_GT(hold.result.metrics.final_position_error_m, 1.0);
+  EXPECT_NEAR(hold.result.flown.time_s.back(), held.trajectory->duration_s(), 1e-9);
+  EXPECT_EQ(hold.result.failed_control, core::kDeltaC);
+  EXPECT_EQ(hold.result.failed_limit, inverse::LimitKind::kPower);
   ASSERT_FALSE(hold.result.saturations.empty());
   for (const auto& s : hold.result.saturations) {
     EXPECT_EQ(s.control, core::kDeltaC);
@@ -225,6 +234,36 @@ TEST(Power, BobUpRunsOutOfPowerInStopAndHoldMode) {
     worst = std::max(
         worst, hold.result.power.engine_power_W[k] / hold.result.power.available_power_W[k] - 1.0);
   EXPECT_LT(worst, 0.01);
+}
+
+// A held limit holds, or the run says it did not. On 4cfc282 the paper's scheme in hold mode
+// flew above the power available and ended ok, and the integration method's held collective
+// banged between its stops while the helicopter sank 141 m, ok (2500 m ISA+20); at 4000 m no
+// method can hover, and each says so.
+TEST(Power, AHoldThatDoesNotHoldIsNotOk) {
+  // LO holds the same way (Power.LoHoldsTheCollectiveAtThePowerCeiling); its held steps cost
+  // 2.4 and 3.6 million derivative evaluations on these two courses, so it is left out here.
+  const std::vector<std::vector<io::Override>> methods = {
+      {{"solver.drift_correction", "false"}}, {{"solver.method", "integration"}}, {}};
+  for (const char* file : {"bob_up_power_limited", "bob_up_hot_high"}) {
+    for (const std::vector<io::Override>& method : methods) {
+      std::vector<io::Override> o = method;
+      o.push_back({"solver.saturation", "hold"});
+      const io::Maneuver m = example(file, o);
+      const auto r = io::solve_maneuver(m).result;
+      const std::string label =
+          std::string(file) + " " + (method.empty() ? "tss" : method[0].value_yaml);
+      if (r.ok()) {
+        // ok: within the power available (to the hold's 2 %) and back on the path at the end.
+        EXPECT_LT(r.metrics.final_position_error_m, 1.0) << label;
+        for (std::size_t k = 0; k < r.power.size(); ++k)
+          ASSERT_LE(r.power.engine_power_W[k], 1.02 * r.power.available_power_W[k]) << label;
+      } else {
+        EXPECT_EQ(r.status, core::SolverStatus::kSaturated) << label << ": " << r.message;
+        EXPECT_EQ(r.message.rfind("hold: ", 0), 0u) << label << ": " << r.message;
+      }
+    }
+  }
 }
 
 // Bad power data: located errors naming the field; nothing is flown.
@@ -262,7 +301,12 @@ TEST(Power, LoHoldsTheCollectiveAtThePowerCeiling) {
                                                {"solver.method", "lo"},
                                                {"trajectory.hold", "0.5"},
                                                {"trajectory.settle", "0"}});
-  ASSERT_EQ(lo.result.status, core::SolverStatus::kConverged) << lo.result.message;
+  // The course shortened to half a second of hover at the top leaves the descent 2.2 m behind
+  // at the end: the hold held the power but did not come back, and says so.
+  ASSERT_TRUE(lo.result.verification.ok) << lo.result.message;
+  EXPECT_EQ(lo.result.status, core::SolverStatus::kSaturated) << lo.result.message;
+  EXPECT_EQ(lo.result.message.rfind("hold: not back on the path by the end", 0), 0u)
+      << lo.result.message;
   bool held_by_power = false;
   for (const auto& s : lo.result.saturations) {
     if (s.control == core::kDeltaC && s.kind == inverse::LimitKind::kPower) {

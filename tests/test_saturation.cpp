@@ -353,7 +353,15 @@ TEST(HoldMode, EveryMethodFliesTheImpossibleHopToTheEndInsideTheLimits) {
     o.tss.saturation = inverse::SaturationMode::kHold;
     const auto held = inverse::solve(m, *desired, sideslip, o);
     SCOPED_TRACE(inverse::to_string(method));
-    ASSERT_TRUE(held.ok()) << held.message;
+    // Flown to the end; 15 s of level flight after the hop are not enough to come back to a
+    // path 60 m up, and the run says so (it was ok on 4cfc282, 19.5 m off at the end by TSS).
+    ASSERT_TRUE(held.verification.ok) << held.message;
+    if (!held.ok()) {
+      EXPECT_EQ(held.status, core::SolverStatus::kSaturated);
+      EXPECT_EQ(held.message.rfind("hold: not back on the path by the end", 0), 0u)
+          << held.message;
+      EXPECT_GT(held.metrics.final_position_error_m, 1.0);
+    }
     EXPECT_NEAR(held.end_time_s, 25.0, 1e-9);
     ASSERT_FALSE(held.saturations.empty());
     EXPECT_TRUE(held.metrics.within_limits);

@@ -37,9 +37,11 @@ inline Flight fly(const std::string& heli, trajectory::DesiredTrajectoryPtr desi
 inline inverse::Constraint sideslip() { return {inverse::ExtraCondition::kSideslip, 0.0}; }
 inline inverse::Constraint heading() { return {inverse::ExtraCondition::kHeading, 0.0}; }
 
+// The paper's scheme as the paper flew it: open loop, with its cubic-helix predictor.
 inline inverse::TssOptions paper_scheme() {
   inverse::TssOptions o;
   o.drift_correction = false;
+  o.predictor = inverse::SlowPredictor::kCubicHelix;
   return o;
 }
 

@@ -21,7 +21,7 @@ ROWS = [
     ("the same on the nonlinear Bo-105 (`model.builtin: bo105_nonlinear`)", "hurdle_hop_60m_10s",
      "bo105_nonlinear"),
     ("`hurdle_hop_60m_10s_position_limits` (rates 1000 deg/s)", "hurdle_hop_60m_10s_position_limits", None),
-    ("`side_step_slow_cyclic` (15 m in 6 s, theta_1c at 4 deg/s)", "side_step_slow_cyclic", None),
+    ("`side_step_slow_cyclic` (15 m in 6 s, theta_1c at 2.4 deg/s)", "side_step_slow_cyclic", None),
 ]
 
 

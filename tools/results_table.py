@@ -76,7 +76,7 @@ def nonlinear():
     for heli in ["bo105_nonlinear", "lynx_nonlinear", "puma_nonlinear"]:
         maneuvers = MANEUVERS if heli == "bo105_nonlinear" else ["hurdle_hop", "side_step", "slalom_sideslip", "turn_left_40s"]
         for m in maneuvers:
-            for label, args in [("tss", []), ("tss paper", ["--no-drift-correction"]), ("lo", ["--method", "lo"])]:
+            for label, args in [("tss", []), ("tss paper", ["--no-drift-correction", "--set", "solver.predictor=helix"]), ("lo", ["--method", "lo"])]:
                 r, code = run(variant(m, model=heli), m, *args)
                 print(row(f"{heli} {m} {label}", r, code))
 
@@ -100,7 +100,7 @@ def attitude_filter():
     print("| maneuver | scheme | omega_n (rad/s) | lag 2 zeta/omega_n (s) | max error (m) | final error (m) | peak p/q/r (deg/s) |")
     print("|---|---|---|---|---|---|---|")
     for m in ["hurdle_hop", "slalom_sideslip", "side_step", "turn_left_20s"]:
-        for args, scheme in [([], "drift"), (["--no-drift-correction"], "paper")]:
+        for args, scheme in [([], "drift"), (["--no-drift-correction", "--set", "solver.predictor=helix"], "paper")]:
             for wn in [10, 20, 30]:
                 r, code = run(variant(m, f"attitude_filter_frequency: {wn}"), m, *args)
                 rates = "/".join(f"{v:.1f}" for v in r["peak_rates_deg_s"])
@@ -127,7 +127,7 @@ def attitude_filter_lead():
     print("|---|---|---|---|---|---|---|---|")
     for heli in ["bo105", "puma"]:
         for m in ["hurdle_hop", "slalom_sideslip", "side_step", "turn_left_20s"]:
-            for args, scheme in [([], "drift"), (["--no-drift-correction"], "paper")]:
+            for args, scheme in [([], "drift"), (["--no-drift-correction", "--set", "solver.predictor=helix"], "paper")]:
                 for lead in ["false", "true"]:
                     text = variant(m, model=heli) + f"  attitude_filter_lead: {lead}\n"
                     r, code = run(text, m, *args)
@@ -173,14 +173,14 @@ def fast_control_forces():
     for m in ["turn_left_40s", "turn_right_40s", "turn_left_20s", "turn_right_20s"]:
         for label, extra in [("included", ""), ("neglected", "neglect_fast_control_forces: true")]:
             text = variant(m, extra) if extra else variant(m)
-            r, code = run(text, m, "--no-drift-correction")
+            r, code = run(text, m, "--no-drift-correction", "--set", "solver.predictor=helix")
             print(f"| {m} | {label} | {r['max_position_error_m']:.2f} | {r['final_position_error_m']:.2f} | "
                   f"{max(r['final_rates_deg_s']):.2f} |")
 
 
 SECTIONS = {
     "bo105": lambda: bo105([]),
-    "bo105-paper": lambda: bo105(["--no-drift-correction"]),
+    "bo105-paper": lambda: bo105(["--no-drift-correction", "--set", "solver.predictor=helix"]),
     "vehicles": vehicles,
     "attitude-filter": attitude_filter,
     "attitude-filter-vehicles": attitude_filter_vehicles,

@@ -24,8 +24,9 @@ def study(client=None):
 
 
 def binding(row) -> str:
-    if row["binding_control"] is None:
-        return "-"
+    if not isinstance(row["binding_control"], str):  # no limit binds: the method's message
+        message = row["infeasible_message"] or "-"
+        return message if len(message) <= 60 else message[:57].rstrip() + "..."
     return f"{row['binding_control']} {row['binding_limit']} at {row['binding_time_s']:.2f} s"
 
 
@@ -63,7 +64,9 @@ def plot(table, path: str) -> None:
             if row["status"] == "found":
                 ax.plot(row["factor"], row["boundary_time_s"], "*", color=line.get_color(),
                         ms=10)
-                ax.annotate(str(row["binding_control"]), (row["factor"], row["boundary_time_s"]),
+                label = (row["binding_control"] if isinstance(row["binding_control"], str)
+                         else "no limit: the method")  # its failure just past the boundary
+                ax.annotate(label, (row["factor"], row["boundary_time_s"]),
                             fontsize=6, xytext=(3, 3), textcoords="offset points")
         ax.set_xscale("log", base=2)
         ax.set_title(course.replace("_", " "))

@@ -56,6 +56,33 @@ def test_margins_and_quickness_against_the_csv(turn, tmp_path):
         yaw["peak_rate_deg_s"] / abs(yaw["change_deg"]), rel=1e-12)
 
 
+def test_control_rates_are_changes_per_control_step(turn, tmp_path):
+    """The HQ control rates from the definition, on the CSV: the cyclic and pedals change once
+    per control step, so a rate is a change between step starts over the step (a factor of 2
+    too high when taken between the CSV's samples, which are half a step apart)."""
+    turn.to_csv(tmp_path / "turn.csv")
+    csv = pd.read_csv(tmp_path / "turn.csv")
+    h = turn.report["control_step_s"]
+    assert h == pytest.approx(0.0625)
+    t = csv.t.to_numpy()
+    at_step = np.abs(t / h - np.round(t / h)) < 1e-6
+    assert 0.4 < at_step.mean() < 0.6  # the samples are half a control step apart
+    hq = turn.hq_metrics
+    checked = 0
+    for name in ("delta_A", "delta_B", "delta_P"):
+        unit = 0.5 * (csv[f"{name}_frac"].to_numpy()[at_step] + 1.0)
+        ts = t[at_step]
+        rate = np.diff(unit) / h
+        rms = np.sqrt(np.sum(rate ** 2 * h) / (ts[-1] - ts[0]))
+        assert hq["rms_control_rate_fraction_per_s"][name] == pytest.approx(rms, rel=2e-3, abs=1e-5)
+        for c in hq["control_quickness"][name]:
+            inside = (ts[:-1] >= c["start_s"] - 1e-9) & (ts[:-1] < c["end_s"] - 1e-9)
+            assert c["peak_rate_fraction_per_s"] == pytest.approx(
+                np.abs(rate[inside]).max(), abs=5e-5)
+            checked += 1
+    assert checked > 0
+
+
 def test_min_time_brackets_the_boundary():
     b = tss_inverse.min_time(TURN, tolerance=0.05)
     assert b["status"] == "found"

@@ -45,7 +45,9 @@ def test_every_shipped_maneuver_gives_the_commands_csv_byte_for_byte(command, tm
 def test_method_override_is_the_commands_method_option(command, tmp_path, method):
     done, csv, _ = run_command(command, SATURATION / "hurdle_hop_60m_10s.yaml", tmp_path,
                                "--method", method)
-    assert done.returncode == 0, done.stderr  # hold mode: flown to the end
+    # Hold mode: flown to the end; not back on the 60 m path by then, which the run says (exit 3).
+    assert done.returncode in (0, 3), done.stderr
+    assert csv.read_text().splitlines()[-1].startswith("25.000000"), "flown to the end"
     result = tss_inverse.solve(SATURATION / "hurdle_hop_60m_10s.yaml", {"solver.method": method})
     result.to_csv(tmp_path / "python.csv")
     assert (tmp_path / "python.csv").read_bytes() == csv.read_bytes()

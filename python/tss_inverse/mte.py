@@ -27,7 +27,8 @@ from ._maneuver import ManeuverSource, ManeuverText, override_pairs
 # The columns of agility_study's table.
 STUDY_COLUMNS = [
     "mte", "model", "status", "boundary_time_s", "infeasible_time_s", "factor",
-    "binding_control", "binding_limit", "binding_time_s", "flights", "overall_rating",
+    "binding_control", "binding_limit", "binding_time_s", "infeasible_message", "flights",
+    "overall_rating",
 ]
 
 
@@ -35,8 +36,11 @@ def min_time(maneuver: ManeuverSource, overrides: Optional[Mapping[str, Any]] = 
              tolerance: float = 0.01, max_factor: float = 8.0, **keyword_overrides: Any) -> dict:
     """The agility boundary of an ADS-33 course, as `tss_inverse mte FILE --min-time --json`:
     the most aggressive version (shortest completion time; the slalom: highest speed) still
-    flown within every control limit, by bisection on the course's aggressiveness parameters
-    until the bracket is `tolerance` wide (relative), searching up to `max_factor` either way.
+    flown to the end within every control limit and within the standard's adequate band of every
+    tracked item (docs/mte.md: what the boundary is), by bisection on the course's
+    aggressiveness parameters until the bracket is `tolerance` wide (relative), searching up to
+    `max_factor` either way. Each flight is flown in the maneuver's saturation mode (stop unless
+    an override says `solver.saturation: hold`).
 
     Returns the search as a dict: status ("found", "feasible_throughout",
     "infeasible_throughout"), the feasible and infeasible points (completion_time_s, factor,
@@ -63,6 +67,9 @@ def _study_row(mte: str, model: str, boundary: dict) -> dict[str, Any]:
         "binding_control": limit.get("control"),
         "binding_limit": limit.get("kind"),
         "binding_time_s": math.nan if limit.get("time_s") is None else limit["time_s"],
+        # Where no limit binds: why the least aggressive infeasible flight failed (a method's
+        # failure to converge, or a flight off the course).
+        "infeasible_message": (infeasible or {}).get("message", ""),
         "flights": len(boundary["flights"]),
         "overall_rating": (boundary.get("assessment") or {}).get("overall"),
         "search": boundary["flights"],

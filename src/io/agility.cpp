@@ -34,12 +34,11 @@ std::string exact_text(double v) {
 AgilityPoint fly_at(const Search& s, double factor, mte::MteAssessment* assessment) {
   AgilityPoint p;
   p.factor = factor;
-  // Hold mode: a limit reached is recorded where it is reached and the flight goes on, and the
-  // slow problem falls back on its held (least-squares) form where its square form fails to
-  // converge without any limit reached (the stop mode would end the flight there, on a
-  // failure of the method rather than a limit of the aircraft).
+  // The file's saturation mode (stop by default): a flight is feasible when the method's
+  // solution flies the whole course within every limit and on it (MteAssessment::flies_course).
+  // Hold mode (solver.saturation: hold among the overrides) lets the path give way where a limit
+  // binds; its held problems add control content of their own (docs/mte.md).
   std::vector<Override> o = s.overrides;
-  o.push_back({"solver.saturation", "hold"});
   for (const auto& key : s.kind->aggressiveness_keys) {
     const double v = s.values[key] * (s.kind->harder_when_larger ? factor : 1.0 / factor);
     p.values.emplace_back(key, v);
@@ -51,9 +50,11 @@ AgilityPoint fly_at(const Search& s, double factor, mte::MteAssessment* assessme
   const auto a = assess_mte(run);
   const trajectory::CourseTiming timing = m.mte->timing();
   p.completion_time_s = timing.task_end_s - timing.task_start_s;
-  p.feasible = a->feasible();
+  p.feasible = a->flies_course();
   p.limit = a->limit;
   p.message = flown.result.message;
+  if (a->feasible() && !p.feasible)
+    p.message = "within every limit, but off the course: a tracked item beyond its adequate band";
   p.max_position_error_m = flown.result.metrics.max_position_error_m;
   if (assessment) *assessment = *a;
   return p;

@@ -159,6 +159,8 @@ void read_environment_section(const FieldReader& r, const YAML::Node& section,
   r.reject_unknown_keys(
       section, {"altitude_m", "temperature_offset_K", "ground_altitude_m", "ground_effect", "wind"},
       "environment");
+  // Either key, even at its default, asks for ISA along the path's height (Atmosphere).
+  e.atmosphere.follows_height = section["altitude_m"] || section["temperature_offset_K"];
   e.atmosphere.altitude_m = number_or(r, section, "altitude_m", "environment", 0.0);
   e.atmosphere.temperature_offset_K =
       number_or(r, section, "temperature_offset_K", "environment", 0.0);

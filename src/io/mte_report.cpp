@@ -67,6 +67,7 @@ nlohmann::json detail::mte_object(const mte::MteAssessment& a) {
   j["overall"] = mte::to_string(a.overall());
   j["flown_to_end"] = a.flown_to_end;
   j["feasible"] = a.feasible();
+  j["flies_course"] = a.flies_course();
   if (a.limit.reached && a.limit.control >= 0) {
     j["first_limit"] = {{"control", std::string(core::kControlNames[a.limit.control])},
                         {"limit", inverse::to_string(a.limit.kind)},
@@ -131,7 +132,12 @@ std::optional<mte::MteAssessment> assess_mte(const RunDescription& run) {
 }
 
 mte::HqMetrics hq_metrics_of(const RunDescription& run) {
-  mte::HqMetrics m = mte::hq_metrics(run.result->flown, *run.limits);
+  // Every control changes once per control step, but the two-timescale collective, a spline.
+  const inverse::InverseResult& r = *run.result;
+  mte::ControlSteps steps;
+  steps.fill(r.fast_step_s);
+  if (!r.controls_piecewise_constant) steps[core::kDeltaC] = 0.0;
+  mte::HqMetrics m = mte::hq_metrics(r.flown, *run.limits, {}, steps);
   if (!run.result->power.empty())
     m.power = mte::power_metrics(run.result->flown.time_s, run.result->power);
   return m;
@@ -166,11 +172,20 @@ std::string mte_markdown(const RunDescription& run) {
             << i.item.mark << " |\n";
       }
       out << "\nOverall: " << mte::to_string(a->overall()) << ".";
-      out << " Tracked items are met by construction; their value is the flown flight's residual "
-             "tracking error.\n\n";
+      if (!a->flown_to_end)
+        out << " The flight did not reach the end of the course: the task was not flown.";
+      if (a->tracked() == mte::Rating::kDesired)
+        out << " Tracked items are met by construction; their value is the flown flight's "
+               "residual tracking error.\n\n";
+      else
+        out << " Tracked items are prescribed by the course, but the flown flight left it: their "
+               "value is its tracking error.\n\n";
     }
-    if (a->feasible()) {
+    if (a->flies_course()) {
       out << "Feasible: the controls stay within their position and rate limits.\n\n";
+    } else if (a->feasible()) {
+      out << "Not feasible: the controls stay within their limits, but the flight leaves the "
+             "adequate band of a tracked item.\n\n";
     } else if (a->limit.reached && a->limit.control >= 0) {
       out << "Not feasible: " << core::kControlNames[a->limit.control] << " reaches its "
           << inverse::to_string(a->limit.kind) << " limit at t = " << fixed(a->limit.time_s, 2)

@@ -44,7 +44,7 @@ nlohmann::json environment_object(const env::Environment& e,
   j["temperature_offset_K"] = e.atmosphere.temperature_offset_K;
   const auto start = desired.at(0.0).position;
   const env::AirState a =
-      env::isa_air(e.atmosphere.altitude_m - start(2), e.atmosphere.temperature_offset_K);
+      env::isa_air(e.atmosphere.altitude_of(start(2)), e.atmosphere.temperature_offset_K);
   j["start_air"] = {{"density_kgpm3", a.density_kgpm3},
                     {"density_ratio", a.density_ratio},
                     {"pressure_Pa", a.pressure_Pa},
@@ -147,6 +147,7 @@ RunTable run_table(const RunDescription& run) {
   // One slow record per interval for the two-timescale method; none for LO.
   static const std::vector<inverse::SlowRecord> kNoSlowRecords;
   const std::vector<inverse::SlowRecord>& slow = r.tss() ? r.tss()->slow : kNoSlowRecords;
+  std::size_t slow_index = 0;
   for (std::size_t k = 0; k < r.flown.time_s.size(); ++k) {
     const double t = r.flown.time_s[k];
     const State& x = r.flown.state[k];
@@ -156,9 +157,9 @@ RunTable run_table(const RunDescription& run) {
     const inverse::SlowControl cmd = r.controls_piecewise_constant
                                          ? inverse::SlowControl::Constant(NAN)  // no commands in LO
                                          : r.commands.value(t);
-    const auto slow_index =
-        std::min(static_cast<std::size_t>(t / run.maneuver->solver.tss.slow_step_s),
-                 slow.empty() ? 0 : slow.size() - 1);
+    // The interval this sample is in: the last one that starts at or before it.
+    while (slow_index + 1 < slow.size() && slow[slow_index + 1].t_start_s <= t + 1e-9)
+      ++slow_index;
     const Vector3<double> bar =
         slow.empty() ? Vector3<double>::Constant(NAN) : slow[slow_index].fast_controls_bar;
     add(t);
@@ -276,6 +277,9 @@ std::string report_json(const RunDescription& run) {
   j["failure_time_s"] =
       std::isnan(r.failure_time_s) ? nlohmann::json(nullptr) : nlohmann::json(r.failure_time_s);
   j["end_time_s"] = r.end_time_s;
+  // The step on which the controls change (the collective of the two-timescale method is a
+  // spline: it changes on every sample).
+  j["control_step_s"] = r.fast_step_s;
   j["duration_s"] = run.maneuver->trajectory->duration_s();
   j["verification_ok"] = r.verification.ok;
   j["verification_message"] = r.verification.message;

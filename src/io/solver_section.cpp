@@ -90,7 +90,9 @@ const std::vector<SolverKey>& solver_keys() {
       {"predictor", "tss.predictor",
        [](const FieldReader& r, const YAML::Node& n, const std::string& name, SolveOptions& o) {
          o.tss.predictor = word<SlowPredictor>(
-             r, n, name, {{"helix", SlowPredictor::kCubicHelix}, {"rk4", SlowPredictor::kRk4}});
+             r, n, name, {{"taylor", SlowPredictor::kCubicTaylor},
+                                   {"helix", SlowPredictor::kCubicHelix},
+                                   {"rk4", SlowPredictor::kRk4}});
        }},
       flag_key("neglect_fast_control_forces", "tss.neglect_fast_control_forces",
                [](SolveOptions& o) -> bool& { return o.tss.neglect_fast_control_forces; }),

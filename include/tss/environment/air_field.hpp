@@ -16,7 +16,7 @@ namespace tss::env {
 // the height above the ground (no gusts, no turbulence): what a trim is in.
 inline LocalAir steady_air_at(const Environment& e, const core::Vector3<double>& position_I_m) {
   LocalAir a;
-  a.air = isa_air(e.atmosphere.altitude_m - position_I_m(2), e.atmosphere.temperature_offset_K);
+  a.air = isa_air(e.atmosphere.altitude_of(position_I_m(2)), e.atmosphere.temperature_offset_K);
   a.height_above_ground_m = e.height_above_ground_m(position_I_m(2));
   a.ground_effect = e.ground_effect && e.has_ground();
   a.wind_I_mps = e.steady_wind_I_mps(position_I_m(2));

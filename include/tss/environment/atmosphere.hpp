@@ -40,12 +40,22 @@ struct AirState {
 };
 
 // The atmosphere a maneuver is flown in: ISA at the altitude of the maneuver's origin, with a
-// temperature offset. The path's own height moves the aircraft through it.
+// temperature offset. Given (an altitude or a temperature offset other than 0, or
+// follows_height set: a file that names either key), the path's own height moves the aircraft
+// through it; not given, the air is sea level's at every height, whatever the wind, so that calm
+// air is the limit of a vanishing wind and a wind does not change the atmosphere.
 struct Atmosphere {
   double altitude_m = 0.0;            // of the maneuver's origin (R = 0), above sea level
   double temperature_offset_K = 0.0;  // ISA + this at every altitude
+  bool follows_height = false;        // ISA at the aircraft's height even at 0 m and ISA+0
 
   bool is_standard_sea_level() const { return altitude_m == 0.0 && temperature_offset_K == 0.0; }
+  // Whether the density changes with the path's height.
+  bool varies_with_height() const { return follows_height || !is_standard_sea_level(); }
+  // The altitude of a point at position_down_m (R_D) in this atmosphere's table.
+  double altitude_of(double position_down_m) const {
+    return varies_with_height() ? altitude_m - position_down_m : altitude_m;
+  }
 
   std::optional<core::OptionProblem> problem() const {
     if (!(altitude_m >= kLowestAltitudeM && altitude_m <= kHighestAltitudeM))

@@ -36,7 +36,7 @@ struct Environment {
   // Calm ISA sea-level air out of ground effect: what a model that cannot see the
   // environment flies in.
   bool is_calm_standard() const {
-    return atmosphere.is_standard_sea_level() && wind.is_calm() &&
+    return !atmosphere.varies_with_height() && wind.is_calm() &&
            (!ground_altitude_m || !ground_effect);
   }
   bool has_ground() const { return ground_altitude_m.has_value(); }

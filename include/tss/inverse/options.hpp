@@ -16,7 +16,14 @@
 namespace tss::inverse {
 
 using core::ExtraCondition;
-enum class SlowPredictor { kCubicHelix, kRk4 };
+// Where the slow states go over one slow interval with its slow control held (docs/method.md):
+//  - kCubicTaylor: R0 + V tau + a tau^2/2 + j tau^3/6 with the quasi-steady acceleration and
+//    its jerk along the flow; one expansion everywhere, smooth in the slow control;
+//  - kCubicHelix: the paper's Frenet helix (eq. 18, Appendix), with its hover and rectilinear
+//    branches; its arc-length series converges only for tau < V / |a|, and the switch between
+//    its branches puts a step into the slow solution (0.5 m/s);
+//  - kRk4: RK4 on (R, V), step delta_eta: the reference, 4 balances per step.
+enum class SlowPredictor { kCubicHelix, kRk4, kCubicTaylor };
 
 struct Constraint {
   // {kind, value} as before schedules existed; the schedule last, where there is one.
@@ -45,7 +52,7 @@ struct TssOptions {
   double integration_step_s = 1.0 / 32.0;  // delta_eta (RK4)
   bool drift_correction = true;            // interleave slow, fast and verification (default)
   double drift_bandwidth_rad_s = 1.0;      // critically damped decay of the tracking error
-  SlowPredictor predictor = SlowPredictor::kCubicHelix;
+  SlowPredictor predictor = SlowPredictor::kCubicTaylor;  // the paper's: kCubicHelix
   bool neglect_fast_control_forces = false;       // u_F_bar' = 0 in the slow forces (paper Fig. 10)
   double attitude_filter_frequency_rad_s = 20.0;  // omega_n of the command filter
   double attitude_filter_damping = 1.0;           // zeta of the command filter

@@ -1,6 +1,7 @@
 #pragma once
 // Where the slow states (R, V) are at the end of a slow interval with the slow control held:
-// the paper's cubic-helix (Frenet) expansion of eq. 18 and the Appendix, or RK4 on eq. 11.
+// the cubic Taylor expansion in time (the default), the paper's cubic-helix (Frenet) expansion
+// of eq. 18 and the Appendix, or RK4 on eq. 11 (options.hpp, SlowPredictor).
 // `balance(V_I)` gives the quasi-steady fast controls and acceleration at velocity V_I
 // (QuasiSteadyBalance::solve with the interval's z).
 #include <algorithm>
@@ -25,7 +26,7 @@ struct SlowPrediction {
   core::Vector3<double> mid_velocity;  // at half the interval (the sideslip condition's)
 };
 
-// Step of the forward difference along the flow for the helix jerk, s: the jerk is
+// Step of the forward difference along the flow for the expansions' jerk, s: the jerk is
 // (d a / d V) a, exact to roundoff where a is affine in V (the linear-aero model) and
 // O(eps |a|^2) otherwise.
 inline constexpr double kJerkDifferenceStep = 1e-3;
@@ -40,15 +41,20 @@ SlowPrediction predict_slow_states(Balance&& balance, const SlowStart& start,
   p.start_point.velocity = start.velocity_I;
   p.start_point.acceleration = q0.acceleration_I;
   const double dt = options.slow_step_s;
-  if (options.predictor == SlowPredictor::kCubicHelix) {
+  if (options.predictor != SlowPredictor::kRk4) {
     const double eps = kJerkDifferenceStep;
     const core::Vector3<double> ap =
         balance(core::Vector3<double>(start.velocity_I + eps * q0.acceleration_I)).acceleration_I;
     p.start_point.jerk = (ap - q0.acceleration_I) / eps;
-    const auto end = trajectory::predict_cubic_helix(p.start_point, dt);
+    const auto at = [&](double tau) {
+      return options.predictor == SlowPredictor::kCubicHelix
+                 ? trajectory::predict_cubic_helix(p.start_point, tau)
+                 : trajectory::predict_cubic_taylor(p.start_point, tau);
+    };
+    const auto end = at(dt);
     p.end_position = end.position;
     p.end_velocity = end.velocity;
-    p.mid_velocity = trajectory::predict_cubic_helix(p.start_point, 0.5 * dt).velocity;
+    p.mid_velocity = at(0.5 * dt).velocity;
     return p;
   }
   // RK4 on (R, V) with the quasi-steady acceleration, step delta_eta.

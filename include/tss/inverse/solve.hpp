@@ -9,10 +9,12 @@
 // trajectory's start, runs the chosen method, flies the verifying simulation and computes the
 // figures of merit. Nothing throws: every failure is a result that is not ok, with a status
 // and a message. The command, the tests and the Python package all go through here.
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <string>
 
+#include "tss/inverse/held_outcome.hpp"
 #include "tss/inverse/initial_condition.hpp"
 #include "tss/inverse/lo_solver.hpp"
 #include "tss/inverse/metrics.hpp"
@@ -84,16 +86,33 @@ inline bool valid_inputs(const trajectory::DesiredTrajectory& desired, const Con
 }  // namespace detail
 
 namespace detail {
+// The options with their steps shortened, all by one factor (their ratios, which the checks
+// require, hold), until a whole number of the method's outer steps (TSS: slow intervals; LO and
+// integration: control steps) spans the maneuver, so that every run reaches the end of its
+// course. A duration that is already a multiple keeps its steps exactly; otherwise they shrink
+// by less than one step in the number of steps (a 45.1 s pirouette: 0.25 -> 0.249171 s).
+inline SolveOptions fitted_to_duration(SolveOptions o, double duration_s) {
+  const double outer = o.method == Method::kTss ? o.tss.slow_step_s : o.tss.fast_step_s();
+  const double n = duration_s / outer;
+  if (std::abs(n - std::round(n)) <= 1e-9 * std::max(1.0, n)) return o;
+  const double factor = duration_s / std::ceil(n) / outer;
+  o.tss.slow_step_s *= factor;
+  o.tss.integration_step_s *= factor;
+  o.lo_delay_s *= factor;
+  return o;
+}
+
 // solve() once its options, trajectory and constraint have been checked.
 template <model::RotorcraftModel Model>
 InverseResult solve_checked(const Model& model, const trajectory::DesiredTrajectory& desired,
-                            const Constraint& constraint, const SolveOptions& options,
+                            const Constraint& constraint, const SolveOptions& given_options,
                             const model::StateOf<Model>& x0, const core::Control& u0,
                             const env::AirField* air) {
   if (!x0.allFinite() || !u0.allFinite()) {
-    return detail::failed_run(options, core::SolverStatus::kInvalidInput,
+    return detail::failed_run(given_options, core::SolverStatus::kInvalidInput,
                               "invalid initial state: not finite");
   }
+  const SolveOptions options = fitted_to_duration(given_options, desired.duration_s());
   try {
     InverseResult result;
     if (options.method == Method::kTss) {
@@ -110,6 +129,7 @@ InverseResult solve_checked(const Model& model, const trajectory::DesiredTraject
     result.power = power_history(model, result.flown, air);
     if (options.tss.saturation == SaturationMode::kStop) stop_at_power_limit(result);
     result.metrics = compute_metrics(result, desired, model.limits(), result.fast_step_s);
+    judge_held_run(result);
     return result;
   } catch (const std::exception& e) {  // out of memory, optimizer set-up: no result to keep
     return detail::failed_run(options, core::SolverStatus::kAborted,

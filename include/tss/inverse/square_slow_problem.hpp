@@ -71,19 +71,37 @@ class SquareSlowProblem : private numerics::SlsqpProblem {
       sol.z = conditions_.newton_from(sol.z, kPolishSteps).x;
       c = conditions_.at(sol.z);
     }
+    record(c, sol);
+    const bool finite = sol.z.allFinite() && sol.fast_controls_bar.allFinite() &&
+                        std::isfinite(sol.position_residual_m);
+    int violated = conditions_.violated(c.prediction.fast_controls_bar, sol.z(0));
+    bool met = finite && meets_tolerances(sol);
+    // SLSQP stopped against a limit without meeting the conditions (stop mode): whether that is
+    // a saturation is for Newton on the conditions without the limits to say. A saturation is a
+    // solution of the conditions that needs a control beyond its limit; a point that does not
+    // meet them has diverged or stalled, whatever controls it implies, and says so.
+    if (finite && !met && violated >= 0 && options_.saturation == SaturationMode::kStop) {
+      const SlowControl z_free = conditions_.newton_from(sol.z, kDiagnosisSteps).x;
+      if (z_free.allFinite()) {
+        const At free = conditions_.at(z_free);
+        SlowSolution trial = sol;
+        trial.z = z_free;
+        record(free, trial);
+        if (trial.fast_controls_bar.allFinite() && meets_tolerances(trial)) {
+          sol = trial;
+          met = true;
+          violated = conditions_.violated(free.prediction.fast_controls_bar, z_free(0));
+        }
+      }
+    }
     sol.iterations = conditions_.evaluations();
-    sol.position_residual_m = c.position_error.norm();
-    sol.extra_residual = c.extra;
-    sol.fast_controls_bar = c.prediction.fast_controls_bar;
-    sol.start_point = c.prediction.start_point;
-    sol.violated_control = conditions_.violated(c.prediction.fast_controls_bar, sol.z(0));
-    if (sol.position_residual_m <= options_.position_tolerance_m &&
-        std::abs(c.extra) < options_.extra_condition_tolerance_rad && sol.violated_control < 0) {
-      sol.status = core::SolverStatus::kConverged;
-    } else if (sol.violated_control >= 0) {
-      sol.status = core::SolverStatus::kSaturated;
-    } else if (!sol.z.allFinite()) {
+    if (!finite) {
       sol.status = core::SolverStatus::kNonFinite;
+    } else if (met) {
+      sol.violated_control = violated;
+      sol.status = violated < 0 ? core::SolverStatus::kConverged : core::SolverStatus::kSaturated;
+    } else {
+      sol.status = core::SolverStatus::kMaxIterations;
     }
     return sol;
   }
@@ -91,6 +109,19 @@ class SquareSlowProblem : private numerics::SlsqpProblem {
  private:
   using At = typename SlowConditions<Model>::At;
   enum class Gradients { kSecant, kFiniteDifference };
+  // Newton steps that decide whether an unconverged point against a limit is a saturation.
+  static constexpr int kDiagnosisSteps = 10;
+
+  static void record(const At& c, SlowSolution& sol) {
+    sol.position_residual_m = c.position_error.norm();
+    sol.extra_residual = c.extra;
+    sol.fast_controls_bar = c.prediction.fast_controls_bar;
+    sol.start_point = c.prediction.start_point;
+  }
+  bool meets_tolerances(const SlowSolution& sol) const {
+    return sol.position_residual_m <= options_.position_tolerance_m &&
+           std::abs(sol.extra_residual) < options_.extra_condition_tolerance_rad;
+  }
 
   bool meets_conditions(const At& c, const SlowControl& z) const {
     return c.position_error.norm() <= kEarlyStopFraction * options_.position_tolerance_m &&

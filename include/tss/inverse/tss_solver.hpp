@@ -377,8 +377,10 @@ class TssSolver {
       result.message += " (slow problem: the trajectory is not flyable within the control limits)";
     } else {
       result.message = "slow problem did not converge at t = " + std::to_string(t0) +
-                       " s: position residual " + std::to_string(sol.position_residual_m) + " m" +
-                       (sol.message.empty() ? "" : " (" + sol.message + ")");
+                       " s (interval to " + std::to_string(t0 + options_.slow_step_s) +
+                       " s): position residual " + std::to_string(sol.position_residual_m) +
+                       " m, extra-condition residual " + std::to_string(sol.extra_residual) +
+                       " rad" + (sol.message.empty() ? "" : " (" + sol.message + ")");
     }
     return false;
   }

@@ -4,8 +4,9 @@
 // control limit, found by bisection on the course's aggressiveness parameters
 // (TrajectoryKind::aggressiveness_keys, scaled together from the file's values), with the
 // limit that binds just past it and the MTE assessment at it. Every flight of the search is
-// flown with solver.saturation: hold (agility.cpp says why): feasible means flown to the end
-// with no control held at, or asked beyond, a position or rate limit.
+// flown in the maneuver's saturation mode (stop by default): feasible means flown to the end
+// within every control's position and rate limits (and the power's) and within the standard's
+// adequate band of every tracked item (MteAssessment::flies_course).
 #include <string>
 #include <utility>
 #include <vector>

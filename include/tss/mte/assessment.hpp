@@ -55,12 +55,26 @@ struct MteAssessment {
   bool flown_to_end = false;  // the run converged and was flown over the whole course
   LimitReached limit;         // within position and rate limits unless reached
   bool feasible() const { return flown_to_end && !limit.reached; }
-  // The worst rating of the items (desired when there are none).
+  // The worst rating of the items (desired when there are none); a flight that did not reach
+  // the end of the course has not flown the task: not met, whatever its items say.
   Rating overall() const {
+    if (!flown_to_end) return Rating::kNotMet;
     Rating worst = Rating::kDesired;
     for (const auto& i : items) worst = std::max(worst, i.rating);
     return worst;
   }
+  // The worst rating of the tracked items (desired when there are none): what the inverse
+  // simulation prescribes comes out desired unless the flown flight left the course.
+  Rating tracked() const {
+    Rating worst = Rating::kDesired;
+    for (const auto& i : items)
+      if (i.basis == Basis::kTracked) worst = std::max(worst, i.rating);
+    return worst;
+  }
+  // Flown to the end within every limit and within the adequate band of every tracked item:
+  // the agility boundary's test (a flight that held its limits by leaving the course does not
+  // count as flying it).
+  bool flies_course() const { return feasible() && tracked() != Rating::kNotMet; }
 };
 
 // What the assessment needs of the run besides the standard.

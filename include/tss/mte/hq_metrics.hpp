@@ -7,6 +7,7 @@
 //  - control margins: the smallest distance to either stop as a fraction of travel, when it
 //    happens, and whether the 10 % left that MIL-H-8501A asks for is kept;
 //  - control activity: RMS control rate (fraction of travel per s);
+// Control rates are changes over the step on which a control changes (ControlSteps).
 //  - for models with power data, peak power and torque and their margins (power_metrics.hpp).
 // Attitude quickness measures what the task demands (it hardly depends on the vehicle in an
 // inverse simulation); control quickness and margins measure the vehicle.
@@ -66,14 +67,40 @@ struct HqMetrics {
   std::optional<PowerMetrics> power;                  // models with power data only
 };
 
+// The step on which each control changes, s: a piecewise-constant control is held over its
+// step (the rate limits are checked on that step, inverse/metrics.hpp), so its rate is its
+// change over the step; 0: the control is continuous (the two-timescale collective, a spline)
+// and its rate is its change between samples.
+using ControlSteps = std::array<double, core::kControlSize>;
+
 namespace detail {
 inline double travel_fraction(const model::ControlLimits& lim, int i, double u) {
   return (u - lim.min(i)) / (lim.max(i) - lim.min(i));
 }
+
+// One control as the series its rate is measured on: every sample, or, for a control held
+// over steps of step_s, the first sample of each step (the value it holds over the step).
+struct ControlSeries {
+  std::vector<double> time_s, value;
+};
+inline ControlSeries control_series(const sim::Trajectory& f, const model::ControlLimits& lim,
+                                    int i, double step_s) {
+  ControlSeries s;
+  const double t0 = f.time_s.front();
+  double next = t0;
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    const double t = f.time_s[k];
+    if (step_s > 0.0 && t < next - 1e-9 * step_s && k + 1 < f.size()) continue;
+    s.time_s.push_back(t);
+    s.value.push_back(travel_fraction(lim, i, f.control[k](i)));
+    if (step_s > 0.0) next = t0 + step_s * (std::floor((t - t0) / step_s + 1e-6) + 1.0);
+  }
+  return s;
+}
 }  // namespace detail
 
 inline HqMetrics hq_metrics(const sim::Trajectory& f, const model::ControlLimits& limits,
-                            const HqOptions& options = {}) {
+                            const HqOptions& options = {}, const ControlSteps& steps = {}) {
   HqMetrics m;
   const std::size_t n = f.size();
   if (n < 2) return m;
@@ -92,31 +119,35 @@ inline HqMetrics hq_metrics(const sim::Trajectory& f, const model::ControlLimits
       m.attitude[a].push_back({f.time_s[c.first], f.time_s[c.last], c.change, c.peak_rate});
     }
   }
-  // Controls in fractions of travel; the rate over the step from each sample to the next (the
-  // controls are held over it), the last sample's rate zero.
+  // Controls in fractions of travel; the rate over the step from each point of the series to
+  // the next (the control is held over it), the last point's rate zero.
   for (int i = 0; i < core::kControlSize; ++i) {
+    const detail::ControlSeries s = detail::control_series(f, limits, i, steps[i]);
+    const std::size_t ns = s.value.size();
+    std::vector<double> control_rate(ns, 0.0);
     double sum_squares = 0.0;
-    for (std::size_t k = 0; k < n; ++k)
-      value[k] = detail::travel_fraction(limits, i, f.control[k](i));
-    for (std::size_t k = 0; k + 1 < n; ++k) {
-      const double dt = f.time_s[k + 1] - f.time_s[k];
-      rate[k] = dt > 0.0 ? (value[k + 1] - value[k]) / dt : 0.0;
-      sum_squares += rate[k] * rate[k] * dt;
+    for (std::size_t k = 0; k + 1 < ns; ++k) {
+      const double dt = s.time_s[k + 1] - s.time_s[k];
+      control_rate[k] = dt > 0.0 ? (s.value[k + 1] - s.value[k]) / dt : 0.0;
+      sum_squares += control_rate[k] * control_rate[k] * dt;
     }
-    rate[n - 1] = 0.0;
-    const double T = f.time_s.back() - f.time_s.front();
+    const double T = s.time_s.back() - s.time_s.front();
     m.rms_rate[i] = T > 0.0 ? std::sqrt(sum_squares / T) : 0.0;
-    // The control held over the last step is the one before it: the rate k is a change
-    // between samples k and k + 1, so a displacement's peak rate sits on its own samples.
-    for (const auto& c : monotone_changes(value, rate, 0.1 * options.min_control_displacement)) {
+    // The rate k is a change between points k and k + 1, so a displacement's peak rate sits on
+    // its own points.
+    for (const auto& c :
+         monotone_changes(s.value, control_rate, 0.1 * options.min_control_displacement)) {
       if (std::abs(c.change) < options.min_control_displacement) continue;
       double peak = 0.0;  // rates over the steps inside [first, last)
-      for (std::size_t k = c.first; k < c.last; ++k) peak = std::max(peak, std::abs(rate[k]));
-      m.control[i].push_back({f.time_s[c.first], f.time_s[c.last], c.change, peak});
+      for (std::size_t k = c.first; k < c.last; ++k)
+        peak = std::max(peak, std::abs(control_rate[k]));
+      m.control[i].push_back({s.time_s[c.first], s.time_s[c.last], c.change, peak});
     }
+    // Margins on every sample: a position is held over its whole step.
     ControlMargin& g = m.margin[i];
     for (std::size_t k = 0; k < n; ++k) {
-      const double to_lower = value[k], to_upper = 1.0 - value[k];
+      const double v = detail::travel_fraction(limits, i, f.control[k](i));
+      const double to_lower = v, to_upper = 1.0 - v;
       const double nearer = std::min(to_lower, to_upper);
       if (nearer < g.smallest) {
         g.smallest = nearer;

@@ -66,14 +66,19 @@ struct PathPrediction {
   FrenetBranch branch;
 };
 
+// The cubic Taylor expansion in time, R0 + R_dot tau + R_ddot tau^2/2 + R_dddot tau^3/6: the
+// helix's hover branch, used everywhere. Third order like the helix, but with no branch and no
+// series in the arc length, whose radius of convergence V / |a| shrinks to 0 at hover.
+inline PathPrediction predict_cubic_taylor(const TrajectoryPoint& p, double tau) {
+  return {p.position + tau * p.velocity + (tau * tau / 2) * p.acceleration +
+              (tau * tau * tau / 6) * p.jerk,
+          p.velocity + tau * p.acceleration + (tau * tau / 2) * p.jerk, FrenetBranch::kHover};
+}
+
 inline PathPrediction predict_cubic_helix(const TrajectoryPoint& p, double tau,
                                           const FrenetOptions& opt = {}) {
   const FrenetFrame f = frenet_frame(p, opt);
-  if (f.branch == FrenetBranch::kHover) {
-    return {p.position + tau * p.velocity + (tau * tau / 2) * p.acceleration +
-                (tau * tau * tau / 6) * p.jerk,
-            p.velocity + tau * p.acceleration + (tau * tau / 2) * p.jerk, f.branch};
-  }
+  if (f.branch == FrenetBranch::kHover) return predict_cubic_taylor(p, tau);
   const double s = f.speed * tau + f.speed_dot * tau * tau / 2 + f.speed_ddot * tau * tau * tau / 6;
   const double s_dot = f.speed + f.speed_dot * tau + f.speed_ddot * tau * tau / 2;
   if (f.branch == FrenetBranch::kRectilinear) {
