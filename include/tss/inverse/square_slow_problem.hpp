@@ -100,6 +100,12 @@ class SquareSlowProblem : private numerics::SlsqpProblem {
     } else if (met) {
       sol.violated_control = violated;
       sol.status = violated < 0 ? core::SolverStatus::kConverged : core::SolverStatus::kSaturated;
+    } else if (violated >= 0 && within_one_travel(sol)) {
+      // No solution found, but the estimate lies beyond a limit by less than the control's own
+      // travel: the limit binds (a model whose response ends at its stop has no solution beyond
+      // it for Newton to find). Further out the estimate has diverged and says nothing.
+      sol.violated_control = violated;
+      sol.status = core::SolverStatus::kSaturated;
     } else {
       sol.status = core::SolverStatus::kMaxIterations;
     }
@@ -117,6 +123,17 @@ class SquareSlowProblem : private numerics::SlsqpProblem {
     sol.extra_residual = c.extra;
     sol.fast_controls_bar = c.prediction.fast_controls_bar;
     sol.start_point = c.prediction.start_point;
+  }
+  // Every control of (collective, u_F_bar) within one travel of its range.
+  bool within_one_travel(const SlowSolution& sol) const {
+    const core::Control u = QuasiSteadyBalance<Model>::control_of(
+        SlowControl(sol.z(0), 0, 0, 0), sol.fast_controls_bar);
+    const auto& lim = conditions_.limits();
+    for (int i = 0; i < core::kControlSize; ++i) {
+      const double travel = lim.max(i) - lim.min(i);
+      if (!(u(i) > lim.min(i) - travel && u(i) < lim.max(i) + travel)) return false;
+    }
+    return true;
   }
   bool meets_tolerances(const SlowSolution& sol) const {
     return sol.position_residual_m <= options_.position_tolerance_m &&
