@@ -12,6 +12,7 @@
 
 #include "tss/core/number_text.hpp"
 #include "tss/inverse/metrics.hpp"
+#include "tss/inverse/power_limit.hpp"
 #include "tss/inverse/result.hpp"
 
 namespace tss::inverse {
@@ -36,21 +37,15 @@ inline void held_run_failed(InverseResult& r, int control, LimitKind kind, std::
 // After compute_metrics: the run's status says whether the hold held.
 inline void judge_held_run(InverseResult& r) {
   if (r.saturation_mode != SaturationMode::kHold || !r.ok() || r.flown.time_s.empty()) return;
-  const PowerHistory& p = r.power;
-  for (std::size_t k = 0; k < p.size() && k < r.flown.time_s.size(); ++k) {
-    const double t = r.flown.time_s[k];
-    const bool power = p.engine_power_W[k] > (1.0 + kHeldPowerTolerance) * p.available_power_W[k];
-    const bool torque =
-        p.main_rotor_torque_Nm[k] > (1.0 + kHeldPowerTolerance) * p.torque_limit_Nm[k];
-    if (!power && !torque) continue;
-    const double needed = power ? p.engine_power_W[k] : p.main_rotor_torque_Nm[k];
-    const double limit = power ? p.available_power_W[k] : p.torque_limit_Nm[k];
+  if (const auto e = first_power_excess(r.power, kHeldPowerTolerance)) {
+    const bool power = e->kind == LimitKind::kPower;
+    const double t = r.flown.time_s[e->sample];
     detail::held_run_failed(
-        r, core::kDeltaC, power ? LimitKind::kPower : LimitKind::kTorque,
+        r, core::kDeltaC, e->kind,
         std::string(power ? "the flight needs more power than is available" : "the mast torque "
                                                                              "exceeds its limit") +
-            " at t = " + core::number_text(t) + " s (" + core::number_text(needed * 1e-3) +
-            (power ? " kW, available " : " kN m, limit ") + core::number_text(limit * 1e-3) +
+            " at t = " + core::number_text(t) + " s (" + core::number_text(e->needed * 1e-3) +
+            (power ? " kW, available " : " kN m, limit ") + core::number_text(e->limit * 1e-3) +
             (power ? " kW" : " kN m") + "): more than " +
             core::number_text(100 * kHeldPowerTolerance) +
             " % over; this method or scheme does not hold it");

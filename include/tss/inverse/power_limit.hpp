@@ -70,11 +70,14 @@ struct PowerExcess {
   double needed = 0.0, limit = 0.0;  // W (power) or N m (torque)
 };
 
-inline std::optional<PowerExcess> first_power_excess(const PowerHistory& h) {
+// tolerance: a fraction of the limit that does not count yet (the hold's, held_outcome.hpp).
+inline std::optional<PowerExcess> first_power_excess(const PowerHistory& h,
+                                                     double tolerance = 0.0) {
+  const double allowed = 1.0 + tolerance;
   for (std::size_t k = 0; k < h.size(); ++k) {
-    if (h.engine_power_W[k] > h.available_power_W[k])
+    if (h.engine_power_W[k] > allowed * h.available_power_W[k])
       return PowerExcess{k, LimitKind::kPower, h.engine_power_W[k], h.available_power_W[k]};
-    if (h.main_rotor_torque_Nm[k] > h.torque_limit_Nm[k])
+    if (h.main_rotor_torque_Nm[k] > allowed * h.torque_limit_Nm[k])
       return PowerExcess{k, LimitKind::kTorque, h.main_rotor_torque_Nm[k], h.torque_limit_Nm[k]};
   }
   return std::nullopt;
