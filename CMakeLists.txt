@@ -48,6 +48,7 @@ set(TSS_INPUT_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/trajectory/expression_function.cpp)
 
 include(GNUInstallDirs)
+include(cmake/Ccache.cmake)
 include(cmake/Warnings.cmake)
 # Where the shipped models live in an installed tree (the build tree links the same path
 # beside its executables to the source's data/, see below).
@@ -101,10 +102,20 @@ add_library(tss_inverse::io ALIAS tss_inverse_io)
 target_link_libraries(tss_inverse_io
   PUBLIC tss_inverse_models
   PRIVATE yaml-cpp muparser::muparser nlohmann_json::nlohmann_json)
-target_compile_definitions(tss_inverse_io PRIVATE
-  TSS_INSTALLED_DATA_DIR="${TSS_INSTALLED_DATA_DIR}")
+# On the one file that uses it: an absolute path in the flags of every I/O file would make a
+# second clone (another path) recompile all of them (cmake/Ccache.cmake).
+set_source_files_properties(src/io/builtin_models.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TSS_INSTALLED_DATA_DIR=\"${TSS_INSTALLED_DATA_DIR}\"")
 tss_set_warnings(tss_inverse_io)
-set_target_properties(tss_inverse_io PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME io)
+# Compiled in batches of six files (a unity build): each of these files parses the same heavy
+# headers (Eigen, yaml-cpp, the models) for a few lines of its own, so one translation unit per
+# batch costs about a quarter of the compile time of one per file, and a one-file change still
+# recompiles only its batch (docs/testing.md).
+set_target_properties(tss_inverse_io PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME io
+                      UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+# The registry's file is compiled alone whether or not the JSBSim adapter gives it definitions
+# (cmake/Jsbsim.cmake), so that switching the adapter on does not reshuffle the batches.
+set_source_files_properties(src/io/model_registry.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 if(TSS_WITH_JSBSIM)
   include(cmake/Jsbsim.cmake)

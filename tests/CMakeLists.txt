@@ -51,21 +51,22 @@ target_link_libraries(tss_tests PRIVATE tss_inverse::tss_inverse GTest::gtest_ma
 target_include_directories(tss_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                              ${PROJECT_SOURCE_DIR}/examples/custom_model)
 tss_set_warnings(tss_tests)
-target_precompile_headers(tss_tests PRIVATE <gtest/gtest.h> <Eigen/Dense> <nlohmann/json.hpp>)
-# With the precompiled header GCC 12 reports false -Warray-bounds positives in test_cli's
-# std::string concatenations; it is cheap to compile on its own.
+# The headers most test files parse, once for all of them (about 9 s of parsing per file).
+target_precompile_headers(tss_tests PRIVATE <gtest/gtest.h> <Eigen/Dense> <nlohmann/json.hpp>
+  <tss/models/compiled_models.hpp> <tss/io/maneuver_file.hpp> <tss/io/solve_maneuver.hpp>
+  "model_fixtures.hpp")
+# With the precompiled header GCC 12 reports false -Warray-bounds positives in these files'
+# std::string concatenations; they are cheap to compile on their own.
 set_source_files_properties(test_cli.cpp test_cli_input_errors.cpp test_properties.cpp
   test_cli_nonlinear.cpp test_cli_saturation.cpp test_options_checked_once.cpp test_cli_mte.cpp
-  PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
-# End-to-end tests run the command itself.
-set_source_files_properties(test_cli.cpp test_cli_input_errors.cpp test_properties.cpp
-  test_cli_nonlinear.cpp test_cli_saturation.cpp test_options_checked_once.cpp test_cli_mte.cpp
-  PROPERTIES COMPILE_DEFINITIONS
+  test_maneuver_file.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+# Where the data and the command are: compiled into test_paths.cpp alone (a second clone, at
+# another path, then recompiles that file only; see test_paths.hpp).
+target_sources(tss_tests PRIVATE test_paths.cpp lagged_bo105.cpp)
+# It compiles the lagged model's solvers, which the precompiled header declares extern.
+set_source_files_properties(lagged_bo105.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+set_source_files_properties(test_paths.cpp PROPERTIES COMPILE_DEFINITIONS
   "TSS_INVERSE_EXE=\"$<TARGET_FILE:tss_inverse_app>\";TSS_DATA=\"${PROJECT_SOURCE_DIR}/data\"")
-# The MTE flights read the shipped course files of examples/mte.
-set_source_files_properties(test_mte_flights.cpp test_method_agreement.cpp test_environment_flights.cpp
-  test_power.cpp PROPERTIES COMPILE_DEFINITIONS
-  "TSS_DATA=\"${PROJECT_SOURCE_DIR}/data\"")
 add_dependencies(tss_tests tss_inverse_app)
 gtest_discover_tests(tss_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "TSS_DATA_DIR=${PROJECT_SOURCE_DIR}/data")

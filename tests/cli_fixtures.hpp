@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "test_paths.hpp"
+
 namespace tss_test {
 
 namespace fs = std::filesystem;
@@ -51,7 +53,7 @@ inline CommandRun run(const std::string& args, const std::string& tag) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string cmd =
-      "cd '" + dir.string() + "' && '" TSS_INVERSE_EXE "' " + args + " > out.txt 2>&1";
+      "cd '" + dir.string() + "' && '" + inverse_exe() + "' " + args + " > out.txt 2>&1";
   const int status = std::system(cmd.c_str());
   std::ifstream in(dir / "out.txt");
   std::stringstream s;
@@ -60,7 +62,7 @@ inline CommandRun run(const std::string& args, const std::string& tag) {
 }
 
 inline std::string maneuver(const std::string& name) {
-  return std::string(TSS_DATA) + "/maneuvers/" + name + ".yaml";
+  return tss_test::data_dir() + "/maneuvers/" + name + ".yaml";
 }
 
 }  // namespace tss_test

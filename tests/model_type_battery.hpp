@@ -27,7 +27,7 @@
 #include <complex>
 #include <sstream>
 
-#include "actuator_lag_model.hpp"
+#include "lagged_bo105.hpp"
 #include "model_fixtures.hpp"
 #include "tss/analysis/linear_analysis.hpp"
 #include "tss/core/units.hpp"

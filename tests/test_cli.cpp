@@ -242,7 +242,7 @@ TEST(Cli, TableTrajectoryFliesEndToEnd) {
 // The environment through the command: a trim in the steady air of a file's environment
 // section, a run whose CSV carries the air it flew through, and a located error.
 TEST(Cli, TrimAndRunInAnEnvironment) {
-  const std::string examples = std::string(TSS_DATA) + "/../examples/environment/";
+  const std::string examples = tss_test::data_dir() + "/../examples/environment/";
   const CommandRun calm = run("trim --model bo105_nonlinear --speed 0 --json", "env_trim_calm");
   const CommandRun high = run("trim --model bo105_nonlinear --speed 0 --json --environment '" +
                                   examples + "bob_up_hot_high.yaml'",
@@ -278,7 +278,7 @@ TEST(Cli, TrimAndRunInAnEnvironment) {
 // the report; its CSV carries the power beside what is available, and a model without power
 // data keeps the columns it had.
 TEST(Cli, RunStopsOnThePowerLimit) {
-  const std::string examples = std::string(TSS_DATA) + "/../examples/environment/";
+  const std::string examples = tss_test::data_dir() + "/../examples/environment/";
   const CommandRun r =
       run("'" + examples + "bob_up_power_limited.yaml' -o bob.csv --report r.json", "power_stop");
   ASSERT_EQ(r.exit_code, 3) << r.output;

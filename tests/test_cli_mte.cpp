@@ -11,7 +11,7 @@ using tss_test::run;
 namespace {
 
 std::string course(const std::string& kind) {
-  return "'" + std::string(TSS_DATA) + "/../examples/mte/" + kind + ".yaml'";
+  return "'" + tss_test::data_dir() + "/../examples/mte/" + kind + ".yaml'";
 }
 
 }  // namespace

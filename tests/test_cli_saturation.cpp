@@ -19,7 +19,7 @@ using namespace tss_test;
 namespace {
 
 std::string example(const std::string& name) {
-  return std::string(TSS_DATA) + "/../examples/saturation/" + name + ".yaml";
+  return tss_test::data_dir() + "/../examples/saturation/" + name + ".yaml";
 }
 
 nlohmann::json read_json(const fs::path& path) {
@@ -240,7 +240,7 @@ TEST(CliSaturation, ABindingRateLimitOnTheSideStepIsReportedAndTheTargetStillRea
 // maneuver, with each method.
 TEST(CliSaturation, ShippedManeuversGiveTheSameCsvInBothModes) {
   int compared = 0;
-  for (const auto& entry : fs::directory_iterator(std::string(TSS_DATA) + "/maneuvers")) {
+  for (const auto& entry : fs::directory_iterator(tss_test::data_dir() + "/maneuvers")) {
     if (entry.path().extension() != ".yaml") continue;
     const std::string name = entry.path().stem().string();
     const char* const variants[] = {"tss", "tss --no-drift-correction", "lo", "integration"};

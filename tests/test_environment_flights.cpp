@@ -7,9 +7,10 @@
 #include <cmath>
 #include <variant>
 
-#include "actuator_lag_model.hpp"
+#include "lagged_bo105.hpp"
 #include "maneuver_text.hpp"
 #include "model_fixtures.hpp"
+#include "test_paths.hpp"
 #include "tss/core/units.hpp"
 #include "tss/inverse/solve.hpp"
 #include "tss/io/maneuver_file.hpp"
@@ -72,7 +73,7 @@ TEST(EnvironmentFlights, HoverInASteadyWindTrimsAsFlightThroughCalmAir) {
 TEST(EnvironmentFlights, HurdleHopInATenKnotHeadwindFliesItsGroundPath) {
   for (const char* file : {"hurdle_hop.yaml", "hurdle_hop_bo105_nonlinear.yaml"}) {
     const io::Maneuver m = io::load_maneuver_file(
-        std::string(TSS_DATA) + "/maneuvers/" + file,
+        tss_test::data_dir() + "/maneuvers/" + file,
         {{"environment.wind.speed_mps", std::to_string(core::knots_to_mps(10.0))},
          {"environment.wind.from_deg", "0"}});
     const io::FlownManeuver flown = io::solve_maneuver(m);
@@ -80,7 +81,7 @@ TEST(EnvironmentFlights, HurdleHopInATenKnotHeadwindFliesItsGroundPath) {
     EXPECT_LT(flown.result.metrics.max_position_error_m, 0.5) << file;
     // The trim is at the airspeed, not the ground speed: its pitch differs from calm air's.
     const io::FlownManeuver calm =
-        io::solve_maneuver(io::load_maneuver_file(std::string(TSS_DATA) + "/maneuvers/" + file));
+        io::solve_maneuver(io::load_maneuver_file(tss_test::data_dir() + "/maneuvers/" + file));
     EXPECT_GT(std::abs(flown.result.initial_trim.state(core::kTheta) -
                        calm.result.initial_trim.state(core::kTheta)),
               1e-4)
@@ -194,7 +195,7 @@ TEST(EnvironmentFlights, BadEnvironmentInputIsALocatedError) {
 namespace {
 io::FlownManeuver fly_example(const std::string& name, const std::vector<io::Override>& set = {}) {
   return io::solve_maneuver(io::load_maneuver_file(
-      std::string(TSS_DATA) + "/../examples/environment/" + name + ".yaml", set));
+      tss_test::data_dir() + "/../examples/environment/" + name + ".yaml", set));
 }
 }  // namespace
 

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "actuator_lag_model.hpp"
+#include "lagged_bo105.hpp"
 #include "model_fixtures.hpp"
 #include "tss/core/units.hpp"
 #include "tss/io/input_error.hpp"

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "test_paths.hpp"
 #include "tss/core/units.hpp"
 #include "tss/io/maneuver_file.hpp"
 #include "tss/io/mte_report.hpp"
@@ -36,7 +37,7 @@ Flown fly(const std::string& kind, const std::string& model,
   overrides.insert(overrides.begin(), {"model.builtin", model});
   Flown f;
   f.maneuver = io::load_maneuver_file(
-      std::string(TSS_DATA) + "/../examples/mte/" + kind + ".yaml", overrides);
+      tss_test::data_dir() + "/../examples/mte/" + kind + ".yaml", overrides);
   f.flown = io::solve_maneuver(f.maneuver);
   return f;
 }

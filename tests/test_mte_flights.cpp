@@ -9,6 +9,7 @@
 #include <iterator>
 
 #include "mte_courses.hpp"
+#include "test_paths.hpp"
 #include "tss/io/agility.hpp"
 #include "tss/io/maneuver_file.hpp"
 #include "tss/io/mte_report.hpp"
@@ -24,7 +25,7 @@ std::string course_text(const std::string& kind, const std::string& model) {
 
 // The shipped course file examples/mte/KIND.yaml.
 std::string course_file(const std::string& kind) {
-  return std::string(TSS_DATA) + "/../examples/mte/" + kind + ".yaml";
+  return tss_test::data_dir() + "/../examples/mte/" + kind + ".yaml";
 }
 
 struct Flown {
@@ -57,7 +58,7 @@ class CourseOnBo105 : public ::testing::TestWithParam<std::tuple<std::string, co
 std::string bo105_nonlinear_without_power() {
   const std::string path =
       (std::filesystem::temp_directory_path() / "tss_bo105_nonlinear_no_power.yaml").string();
-  std::ifstream in(std::string(TSS_DATA) + "/models/bo105_nonlinear.yaml");
+  std::ifstream in(tss_test::data_dir() + "/models/bo105_nonlinear.yaml");
   std::string text(std::istreambuf_iterator<char>(in), {});
   text = text.substr(0, text.find("\npower:\n") + 1);
   std::ofstream(path) << text;

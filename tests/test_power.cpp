@@ -10,6 +10,7 @@
 #include <iterator>
 
 #include "model_fixtures.hpp"
+#include "test_paths.hpp"
 #include "tss/core/units.hpp"
 #include "tss/environment/air_field.hpp"
 #include "tss/inverse/power_limit.hpp"
@@ -41,14 +42,14 @@ env::LocalAir isa_air(double altitude_m, double offset_K) {
 
 io::Maneuver example(const std::string& name, const std::vector<io::Override>& set = {}) {
   return io::load_maneuver_file(
-      std::string(TSS_DATA) + "/../examples/environment/" + name + ".yaml", set);
+      tss_test::data_dir() + "/../examples/environment/" + name + ".yaml", set);
 }
 io::FlownManeuver fly(const std::string& name, const std::vector<io::Override>& set = {}) {
   return io::solve_maneuver(example(name, set));
 }
 
 std::string shipped_text() {
-  std::ifstream in(std::string(TSS_DATA) + "/models/bo105_nonlinear.yaml");
+  std::ifstream in(tss_test::data_dir() + "/models/bo105_nonlinear.yaml");
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 

@@ -18,9 +18,13 @@ Usage (from anywhere; the commands run from the repository's root, after scripts
                                          a real-time factor or a CPU ratio; "CPU ... s" in a
                                          line). CI runs it (.ci/run, the docs pass).
   --file F  only the blocks of F (repeatable); --only TEXT  only blocks whose command has TEXT.
+  --jobs N  commands run at once by --check (default: the machine's cores; most commands use one
+            core, so on 2 cores the check takes about half the time). --write runs one at a
+            time: the timings it writes are then those of an otherwise idle machine.
 The check sets TSS_FIGURES_QUICK=1, with which the timing tools measure for the shortest time
 (their timings are not compared).
 """
+import concurrent.futures
 import argparse
 import os
 import pathlib
@@ -132,10 +136,12 @@ def main():
     mode.add_argument("--check", action="store_true")
     parser.add_argument("--file", action="append", help="only this file's blocks")
     parser.add_argument("--only", help="only the blocks whose command contains this text")
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
+                        help="commands run at once by --check")
     args = parser.parse_args()
     CHECKING = args.check
     files = [ROOT / f for f in (args.file or FILES)]
-    problems, count = [], 0
+    problems, count, checked = [], 0, []
     for path in files:
         blocks = [b for b in blocks_of(path) if not args.only or args.only in b.command]
         if args.write:
@@ -147,9 +153,14 @@ def main():
                 count += 1
             path.write_text("\n".join(text) + "\n")
         else:
-            for block in blocks:
-                problems += compare(block, run(block.command))
-                count += 1
+            checked += blocks
+    if checked:
+        # Threads only wait for the commands' processes; results are compared in file order.
+        with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+            outputs = list(pool.map(lambda b: run(b.command), checked))
+        for block, fresh in zip(checked, outputs):
+            problems += compare(block, fresh)
+            count += 1
     if problems:
         print("\n".join(problems))
         print(f"doc_figures: {len(problems)} figures differ from the code "

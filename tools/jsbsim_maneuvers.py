@@ -4,7 +4,7 @@
 Usage: python3 tools/jsbsim_maneuvers.py [--jobs N]
 Needs the JSBSim adapter (scripts/setup --jsbsim). Flies each of the paper's maneuvers (the
 shipped data/maneuvers files with model.builtin=jsbsim:ah1s, and the 40 m and a 30 m
-hurdle-hop of examples/jsbsim) by TSS with build/jsbsim-release/tests/tss_jsbsim_fly_and_replay,
+hurdle-hop of examples/jsbsim) by TSS with build/release/tests/tss_jsbsim_fly_and_replay,
 which also replays the controls through JSBSim's own time stepping, and prints the Markdown
 table: outcome, derivative evaluations, CPU seconds, the inverse simulation's largest position
 error and the replay's largest distance from the path. About 4 min on 2 cores.
@@ -16,7 +16,7 @@ import re
 import subprocess
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-TOOL = ROOT / "build/jsbsim-release/tests/tss_jsbsim_fly_and_replay"
+TOOL = ROOT / "build/release/tests/tss_jsbsim_fly_and_replay"
 AH1S = "model.builtin=jsbsim:ah1s"
 
 # (label, maneuver file, overrides)

@@ -4,7 +4,7 @@ AH-1S by TSS, height and collective against time, the collective's lower stop ma
 
 Usage: .venv/bin/python tools/plot_jsbsim_hurdle_hop.py [OUTPUT.png]
 Needs the JSBSim adapter (scripts/setup --jsbsim): flies examples/jsbsim/hurdle_hop_ah1s.yaml
-with the command of build/jsbsim-release (the 30 m one with --set trajectory.height=30). About
+with the command of build/release (the 30 m one with --set trajectory.height=30). About
 30 s.
 """
 import csv
@@ -29,7 +29,7 @@ def read_columns(path):
 
 def main():
     out = pathlib.Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT / "docs/figures/jsbsim_hurdle_hop.png"
-    exe = command("build/jsbsim-release")
+    exe = command("build/release")
     flights = []
     for height, label in ((40, "40 m (the paper's)"), (30, "30 m")):
         _, report, c = fly(MANEUVER, "--set", f"trajectory.height={height}", exe=exe,

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "exit_codes.hpp"
 #include "set_option.hpp"
 #include "tss/io/agility.hpp"
 #include "tss/io/input_error.hpp"
@@ -14,7 +15,6 @@
 namespace tss::app {
 
 namespace {
-enum ExitCode { kOk = 0, kUsage = 1, kInvalidInput = 2, kNoBoundary = 3 };
 
 std::string fixed(double v, int digits) {
   char s[48];

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "exit_codes.hpp"
 #include "set_option.hpp"
 #include "tss/io/input_error.hpp"
 #include "tss/io/maneuver_file.hpp"
@@ -20,7 +21,6 @@
 namespace tss::app {
 
 namespace {
-enum ExitCode { kOk = 0, kUsage = 1, kInvalidInput = 2, kInverseFailed = 3 };
 
 // A progress bar on stderr for runs longer than a second, on a terminal only.
 class ProgressBar {

@@ -40,14 +40,6 @@ double number_or(const FieldReader& r, const YAML::Node& map, const char* key,
   return map[key] ? r.number(map[key], field + "." + key) : fallback;
 }
 
-bool flag(const FieldReader& r, const YAML::Node& node, const std::string& field) {
-  bool value = false;
-  if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value))
-    r.fail(node, field + ": expected true or false, got '" +
-                     (node.IsScalar() ? node.Scalar() : "") + "'");
-  return value;
-}
-
 env::WindShear read_shear(const FieldReader& r, const YAML::Node& node) {
   r.reject_unknown_keys(node, {"law", "exponent", "roughness_m", "reference_height_m"},
                         "environment.wind.shear");
@@ -167,7 +159,7 @@ void read_environment_section(const FieldReader& r, const YAML::Node& section,
   if (section["ground_altitude_m"])
     e.ground_altitude_m = r.number(section["ground_altitude_m"], "environment.ground_altitude_m");
   if (section["ground_effect"])
-    e.ground_effect = flag(r, section["ground_effect"], "environment.ground_effect");
+    e.ground_effect = r.flag(section["ground_effect"], "environment.ground_effect");
   if (section["wind"]) read_wind(r, section["wind"], e.wind);
   if (const auto problem = e.problem())
     r.fail(node_at_path(section, problem->field), "environment." + problem->text());

@@ -25,15 +25,7 @@ struct SolverKey {
   bool converted = false;  // the file's unit is not the field's (deg/s -> rad/s)
 };
 
-bool flag(const FieldReader& r, const YAML::Node& n, const std::string& name) {
-  try {
-    return n.as<bool>();
-  } catch (const YAML::Exception&) {
-    r.fail(n, name + ": expected true or false, got '" + n.Scalar() + "'");
-  }
-}
-
-// One of a fixed set of words: `solver.predictor: expected helix or rk4, got 'x'` otherwise.
+// One of a fixed set of words: `solver.predictor: expected taylor, helix or rk4, got 'x'`.
 template <typename T>
 T word(const FieldReader& r, const YAML::Node& n, const std::string& name,
        std::initializer_list<std::pair<const char*, T>> options) {
@@ -59,7 +51,7 @@ template <typename Member>
 SolverKey flag_key(const char* key, const char* field, Member member) {
   return {key, field,
           [member](const FieldReader& r, const YAML::Node& n, const std::string& name,
-                   SolveOptions& o) { std::invoke(member, o) = flag(r, n, name); }};
+                   SolveOptions& o) { std::invoke(member, o) = r.flag(n, name); }};
 }
 
 const std::vector<SolverKey>& solver_keys() {

@@ -105,6 +105,15 @@ struct FieldReader {
     return value;
   }
 
+  bool flag(const YAML::Node& node, const std::string& field) const {
+    bool value = false;
+    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
+      const std::string given = node.IsScalar() ? node.Scalar() : "";
+      fail(node, field + ": expected true or false, got '" + given + "'");
+    }
+    return value;
+  }
+
   double positive(const YAML::Node& node, const std::string& field) const {
     const double v = number(node, field);
     if (!(v > 0.0)) fail(node, field + ": must be positive, got " + node.Scalar());

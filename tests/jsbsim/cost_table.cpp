@@ -5,7 +5,7 @@
 // SHORT_S seconds and extrapolated to the whole maneuver by its cost per maneuver second. LO
 // (Newton) is flown both ways, so that the table shows how far such an extrapolation is off.
 // docs/jsbsim.md's table:
-//   build/jsbsim-release/tests/tss_jsbsim_cost_table MANEUVER.yaml SHORT_S [KEY=VALUE ...]
+//   build/release/tests/tss_jsbsim_cost_table MANEUVER.yaml SHORT_S [KEY=VALUE ...]
 #include <cstdio>
 #include <ctime>
 #include <memory>

@@ -1,7 +1,7 @@
 // A maneuver on a JSBSim aircraft by inverse simulation, then its controls replayed through
 // JSBSim's own time stepping (not the settle-loop derivative): how far that flight stays on
 // the path. docs/jsbsim.md's numbers:
-//   build/jsbsim-release/tests/tss_jsbsim_fly_and_replay MANEUVER.yaml [KEY=VALUE ...]
+//   build/release/tests/tss_jsbsim_fly_and_replay MANEUVER.yaml [KEY=VALUE ...]
 //       [--properties=NAME,NAME,...]
 // (overrides as the command's --set: solver.method=lo, solver.lo_solver=slsqp, ...).
 // --properties: JSBSim's properties along the flown path, settled, every 0.25 s (what the

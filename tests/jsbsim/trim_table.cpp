@@ -1,5 +1,5 @@
 // The AH-1S trimmed by the library beside the aircraft's own trim tables, as the markdown table
-// of docs/jsbsim.md: build/jsbsim-release/tests/tss_jsbsim_trim_table (scripts/setup-jsbsim).
+// of docs/jsbsim.md: build/release/tests/tss_jsbsim_trim_table (scripts/setup-jsbsim).
 // The last column is the engine's derivative at the tables' own point (their attitude, their
 // trim commands as the pilot's inputs, level at the speed): how far it is from an equilibrium.
 #include <algorithm>
