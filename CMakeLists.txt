@@ -18,6 +18,9 @@ option(TSS_BUILD_APPS "Build the tss_inverse command" ON)
 option(TSS_BUILD_FUZZERS "Build the libFuzzer harnesses (clang only; see fuzz/)" OFF)
 option(TSS_BUILD_PYTHON "Build the Python package's module (needs Python with nanobind)" OFF)
 option(TSS_WITH_JSBSIM "Build the JSBSim model adapter (scripts/setup-jsbsim first)" OFF)
+# The function model compiled for state sizes 12 and 16 alone instead of 12 to 16: the
+# sanitizer preset's, whose subject is the code, not the sizes (tss/models/function/compiled.hpp).
+option(TSS_FUNCTION_MODEL_ENDS_ONLY "Compile the function model for state sizes 12 and 16 only" OFF)
 
 # Each shipped model is a folder: include/tss/models/NAME (the model, its compiled.hpp and its
 # I/O plug-in plugin.hpp, registered in include/tss/models/builtin_models.hpp) and
@@ -28,6 +31,9 @@ file(GLOB TSS_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/mo
 file(GLOB TSS_MODEL_PLUGIN_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/src/models/*/plugin*.cpp)
 list(REMOVE_ITEM TSS_MODEL_SOURCES ${TSS_MODEL_PLUGIN_SOURCES})
+if(TSS_FUNCTION_MODEL_ENDS_ONLY)
+  list(FILTER TSS_MODEL_SOURCES EXCLUDE REGEX "/function/instantiations_1[345]\\.cpp$")
+endif()
 
 # Reading maneuver and model files (also compiled on its own by the fuzz harness).
 set(TSS_INPUT_SOURCES
@@ -92,6 +98,9 @@ add_library(tss_inverse_models ${TSS_MODEL_SOURCES})
 add_library(tss_inverse::models ALIAS tss_inverse_models)
 target_link_libraries(tss_inverse_models PUBLIC tss_inverse_core)
 tss_set_warnings(tss_inverse_models)
+if(TSS_FUNCTION_MODEL_ENDS_ONLY)
+  target_compile_definitions(tss_inverse_models PUBLIC TSS_FUNCTION_MODEL_ENDS_ONLY)
+endif()
 set_target_properties(tss_inverse_models PROPERTIES POSITION_INDEPENDENT_CODE ON
                       EXPORT_NAME models)
 

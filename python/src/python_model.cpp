@@ -145,7 +145,10 @@ model::FunctionModel<N> make_model(const nb::object& adapter) {
 template <int N>
 io::ModelSource source_of_size(const nb::object& adapter, int size) {
   if constexpr (N > model::kLargestFunctionModelSize) {
-    throw std::invalid_argument("state_size " + std::to_string(size) + " is not compiled");
+    throw std::invalid_argument("error: model.state_size: " + std::to_string(size) +
+                                " is not compiled in this build (TSS_FUNCTION_MODEL_ENDS_ONLY)");
+  } else if constexpr (!model::kIsCompiledFunctionModelSize<N>) {
+    return source_of_size<N + 1>(adapter, size);
   } else {
     if (size == N) return io::ModelSource{io::FunctionModelSource{make_model<N>(adapter)}};
     return source_of_size<N + 1>(adapter, size);

@@ -10,15 +10,36 @@
 #include "tss/inverse/instantiate.hpp"
 #include "tss/models/function/function_model.hpp"
 
+// TSS_FUNCTION_MODEL_ENDS_ONLY (CMake's option of that name, which defines it for every user of
+// the library): 12 and 16 alone. The sanitizer tree builds so: sizes 13-15 are the same code
+// with another N, and compiling them took about an eighth of its build (docs/testing.md).
+#ifdef TSS_FUNCTION_MODEL_ENDS_ONLY
+#define TSS_FUNCTION_MODEL_SIZES(X) X(12) X(16)
+#else
+#define TSS_FUNCTION_MODEL_SIZES(X) X(12) X(13) X(14) X(15) X(16)
+#endif
+
 namespace tss::model {
-// The compiled sizes; TSS_FUNCTION_MODEL_SIZES below lists the same numbers for the macros.
-using CompiledFunctionModels = std::tuple<FunctionModel<12>, FunctionModel<13>, FunctionModel<14>,
-                                          FunctionModel<15>, FunctionModel<16>>;
+// The compiled sizes, as TSS_FUNCTION_MODEL_SIZES lists them.
+#define TSS_FUNCTION_MODEL_TYPE(N) , FunctionModel<N>
+namespace detail {
+template <typename Ignored, typename... Models>
+using DropFirst = std::tuple<Models...>;
+}  // namespace detail
+using CompiledFunctionModels =
+    detail::DropFirst<void TSS_FUNCTION_MODEL_SIZES(TSS_FUNCTION_MODEL_TYPE)>;
+#undef TSS_FUNCTION_MODEL_TYPE
 inline constexpr int kSmallestFunctionModelSize = 12;
 inline constexpr int kLargestFunctionModelSize = 16;
+// Whether size N is one of them (the Python package refuses the others by name).
+template <int N>
+inline constexpr bool kIsCompiledFunctionModelSize = false;
+#define TSS_FUNCTION_MODEL_IS_COMPILED(N) \
+  template <>                             \
+  inline constexpr bool kIsCompiledFunctionModelSize<N> = true;
+TSS_FUNCTION_MODEL_SIZES(TSS_FUNCTION_MODEL_IS_COMPILED)
+#undef TSS_FUNCTION_MODEL_IS_COMPILED
 }  // namespace tss::model
-
-#define TSS_FUNCTION_MODEL_SIZES(X) X(12) X(13) X(14) X(15) X(16)
 
 #ifndef TSS_NO_EXTERN_TEMPLATES
 #define TSS_EXTERN_FUNCTION_MODEL(N)                          \
