@@ -22,6 +22,7 @@ nav:
   - The method: method.md
   - Results: results.md
   - Handling-qualities studies (ADS-33 MTEs): mte.md
+  - "Predicted handling qualities: bandwidth, phase delay, heave": hq.md
   - "The air: atmosphere, wind, ground effect": environment.md
   - "Models you bring: Python": python-models.md
   - "JSBSim's AH-1S (optional)": jsbsim.md

@@ -5,12 +5,14 @@
 //   tss_inverse validate NONLINEAR_MODEL [--tables LINEAR] [--flight-test FILE]
 //   tss_inverse kinds [--markdown]
 //   tss_inverse mte MANEUVER.yaml [--min-time] [--tolerance R] [--json]
+//   tss_inverse hq MODEL [--speed V] [--response-type FILE] [--equivalent-delay S] [--json]
 #include <CLI/CLI.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "analyze_command.hpp"
+#include "hq_command.hpp"
 #include "kinds_command.hpp"
 #include "mte_command.hpp"
 #include "run_command.hpp"
@@ -38,6 +40,8 @@ const Subcommand kSubcommands[] = {
     {"kinds", "the built-in maneuver kinds and their parameters", tss::app::kinds_command},
     {"mte", "an ADS-33 course's assessment, or its agility boundary (--min-time)",
      tss::app::mte_command},
+    {"hq", "ADS-33's small-amplitude criteria at trim (bandwidth, phase delay, heave)",
+     tss::app::hq_command},
 };
 
 // The subcommand's own parser sees "tss_inverse NAME" and what follows, as if run alone.

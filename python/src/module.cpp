@@ -19,8 +19,10 @@
 #include "tss/core/state.hpp"
 #include "tss/inverse/summary.hpp"
 #include "tss/io/agility.hpp"
+#include "tss/io/hq_report.hpp"
 #include "tss/io/input_error.hpp"
 #include "tss/io/model_file.hpp"
+#include "tss/io/response_type_file.hpp"
 #include "tss/io/trim_report.hpp"
 #include "tss/trajectory/builtin_kinds.hpp"
 
@@ -162,6 +164,49 @@ std::pair<std::string, bool> analysis_json_with_model(const nb::object& model, d
     return input_errors_as_value_errors([&] {
       const auto report =
           tss::io::analysis_report(source, speed_mps, heading, environment_of(environment_yaml));
+      return std::pair{report.json, report.converged};
+    });
+  });
+}
+
+// hq() of the package: `tss_inverse hq --json`. response_type_yaml: a document with a
+// `response_type:` section ("" for the bare airframe); a negative delay or floor: the default
+// (the section's delay, else 0; 0.01 rad/s).
+tss::hq::SmallAmplitudeOptions hq_options(const std::string& response_type_yaml,
+                                          double equivalent_delay_s, double search_floor_rad_s) {
+  tss::hq::SmallAmplitudeOptions options;
+  if (!response_type_yaml.empty()) {
+    const auto section = tss::io::parse_response_type_section(response_type_yaml, "response_type");
+    options.response_types = section.types;
+    if (section.equivalent_delay_s) options.equivalent_delay_s = *section.equivalent_delay_s;
+  }
+  if (equivalent_delay_s >= 0.0) options.equivalent_delay_s = equivalent_delay_s;
+  if (search_floor_rad_s > 0.0) options.bandwidth.search_floor_rad_s = search_floor_rad_s;
+  return options;
+}
+
+std::pair<std::string, bool> hq_json(const std::string& model, double speed_mps,
+                                     const std::string& response_type_yaml,
+                                     double equivalent_delay_s, double search_floor_rad_s,
+                                     const std::string& environment_yaml) {
+  return input_errors_as_value_errors([&] {
+    const auto report = tss::io::hq_report(
+        model, speed_mps, hq_options(response_type_yaml, equivalent_delay_s, search_floor_rad_s),
+        environment_of(environment_yaml));
+    return std::pair{report.json, report.converged};
+  });
+}
+
+std::pair<std::string, bool> hq_json_with_model(const nb::object& model, double speed_mps,
+                                                const std::string& response_type_yaml,
+                                                double equivalent_delay_s,
+                                                double search_floor_rad_s,
+                                                const std::string& environment_yaml) {
+  return with_python_model(model, [&](const tss::io::ModelSource& source) {
+    return input_errors_as_value_errors([&] {
+      const auto report = tss::io::hq_report(
+          source, speed_mps, hq_options(response_type_yaml, equivalent_delay_s, search_floor_rad_s),
+          environment_of(environment_yaml));
       return std::pair{report.json, report.converged};
     });
   });
@@ -321,6 +366,14 @@ NB_MODULE(_core, m) {
   m.def("analysis_json_with_model", &analysis_json_with_model, nb::arg("model"),
         nb::arg("speed_mps"), nb::arg("heading"), nb::arg("environment_yaml"),
         "analysis_json() of a Python model.");
+  m.def("hq_json", &hq_json, nb::arg("model"), nb::arg("speed_mps"),
+        nb::arg("response_type_yaml"), nb::arg("equivalent_delay_s"),
+        nb::arg("search_floor_rad_s"), nb::arg("environment_yaml"),
+        nb::call_guard<nb::gil_scoped_release>(),
+        "The small-amplitude criteria as `tss_inverse hq --json` prints them, and convergence");
+  m.def("hq_json_with_model", &hq_json_with_model, nb::arg("model"), nb::arg("speed_mps"),
+        nb::arg("response_type_yaml"), nb::arg("equivalent_delay_s"),
+        nb::arg("search_floor_rad_s"), nb::arg("environment_yaml"), "hq_json() of a Python model.");
   m.def("python_derivative_seconds", &python_derivative_seconds, nb::arg("model"), nb::arg("x"),
         nb::arg("u"), nb::arg("calls"),
         "Seconds for `calls` derivatives of a Python model through the library's call path.");

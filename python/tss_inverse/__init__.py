@@ -16,7 +16,7 @@ The solves run in the C++ library (the command's own code) with the GIL released
 
 from . import _core
 from ._paths import DATA_DIR
-from .commands import CommandFailed, analyze, trim
+from .commands import CommandFailed, analyze, hq, trim
 from .kinds import KindParameter, TrajectoryKind, trajectory_kinds
 from .mte import agility_study, min_time
 from .result import CONTROL_NAMES, STATE_NAMES, Result
@@ -28,7 +28,7 @@ _core.set_data_directory(str(DATA_DIR))
 
 __all__ = [
     "CONTROL_NAMES", "CommandFailed", "DATA_DIR", "KindParameter", "Result", "STATE_NAMES",
-    "TrajectoryKind", "agility_study", "analyze", "min_time", "solve", "solve_many", "sweep",
+    "TrajectoryKind", "agility_study", "analyze", "hq", "min_time", "solve", "solve_many", "sweep",
     "trajectory_kinds", "trim",
 ]
 __version__ = "0.1.0"

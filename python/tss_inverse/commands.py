@@ -1,4 +1,4 @@
-"""trim and analyze: the reports of the command's `tss_inverse trim|analyze ... --json`,
+"""trim, analyze and hq: the reports of the command's `tss_inverse trim|analyze|hq ... --json`,
 computed by the compiled library in this process (the same C++ function the command prints)
 and returned as dicts."""
 
@@ -95,3 +95,51 @@ def analyze(model_or_maneuver: Any = "bo105", speed_mps: Optional[float] = None,
     target = os.fspath(model_or_maneuver)
     return _checked(f"analyze {target}", _core.analysis_json(target, speed, bool(heading),
                                                              _environment_yaml(environment)))
+
+
+def _response_type_yaml(response_type: Any) -> str:
+    """The response_type section as YAML text: a dict of its keys ({"roll": {"type":
+    "attitude", "natural_frequency_rad_s": 4.0, "damping": 0.707}}), or a YAML file's path."""
+    if response_type is None:
+        return ""
+    if isinstance(response_type, (str, os.PathLike)):
+        with open(response_type, encoding="utf-8") as f:
+            return f.read()
+    if not isinstance(response_type, dict):
+        raise ValueError("error: response_type: expected a dict of the response_type section's "
+                         "keys or a YAML file's path")
+    return json.dumps({"response_type": response_type})
+
+
+def _optional_non_negative(name: str, value: Optional[float]) -> float:
+    if value is None:
+        return -1.0
+    number = float(value)
+    if not math.isfinite(number) or number < 0.0:
+        raise ValueError(f"error: {name}: expected a finite number, not negative, got {value}")
+    return number
+
+
+def hq(model: Any = "bo105", speed_mps: float = 0.0, response_type: Any = None,
+       equivalent_delay_s: Optional[float] = None, search_floor_rad_s: Optional[float] = None,
+       environment: Optional[dict[str, Any]] = None) -> dict[str, Any]:
+    """`tss_inverse hq --json`: ADS-33's small-amplitude criteria at a trimmed flight condition
+    (level flight at speed_mps; hover by default) of a built-in model, a model file or a Python
+    model: per axis the attitude bandwidths, omega_180 and phase delay, the heave fit, the
+    couplings (docs/hq.md). response_type: the command model per axis (a dict of the
+    response_type section's keys, or a YAML file with that section); equivalent_delay_s: the
+    delay of actuators and rotor added to every axis (default: the section's, else 0);
+    search_floor_rad_s: the lowest frequency searched for phase crossings (default 0.01)."""
+    speed = _speed(speed_mps, 0.0)
+    delay = _optional_non_negative("equivalent_delay_s", equivalent_delay_s)
+    floor = _optional_non_negative("search_floor_rad_s", search_floor_rad_s)
+    if floor == 0.0:
+        raise ValueError("error: search_floor_rad_s: must be positive")
+    rt = _response_type_yaml(response_type)
+    if not _is_named(model):
+        adapter = adapter_of(model)
+        return _checked(f"hq {adapter.name}", _core.hq_json_with_model(
+            adapter, speed, rt, delay, floor, _environment_yaml(environment)))
+    model = os.fspath(model)
+    return _checked(f"hq {model}", _core.hq_json(model, speed, rt, delay, floor,
+                                                 _environment_yaml(environment)))

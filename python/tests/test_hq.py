@@ -1,0 +1,102 @@
+"""tss_inverse.hq: the small-amplitude criteria (docs/hq.md) through the package, against
+closed forms written here from their definitions and against the command's --json."""
+
+import json
+import math
+import subprocess
+
+import numpy as np
+import pytest
+
+import tss_inverse
+import tss_inverse._paths
+
+
+class LaggedRollAxis:
+    """A 13-state model whose roll attitude to lateral cyclic is L / (s (s + a) (tau s + 1)):
+    roll damping a, an actuator lag tau (the 13th state); the other axes first order, all
+    trimmed at zero. Linear, so its linearisation is exact up to the differences' rounding."""
+
+    state_size = 13
+    name = "lagged roll axis"
+    control_limits = {c: (-1.0, 1.0) for c in tss_inverse.CONTROL_NAMES}
+    L, a, tau = 10.0, 2.0, 0.05
+
+    def derivative(self, x, u):
+        d = np.zeros(13)
+        d[0] = -9.81 * x[7]               # V_N: pitch tilts the thrust
+        d[1] = 9.81 * x[6]                # V_E: roll tilts it
+        d[2] = -5.0 * u[2] - 0.3 * x[2]   # V_D: collective
+        d[3] = -self.a * x[3] + self.L * x[12]  # p: roll damping, the actuator's output
+        d[4] = -3.0 * x[4] + 8.0 * u[1]   # q
+        d[5] = -0.5 * x[5] + 4.0 * u[3]   # r
+        d[6], d[7], d[8] = x[3], x[4], x[5]
+        d[9], d[10], d[11] = x[0], x[1], x[2]
+        d[12] = (u[0] - x[12]) / self.tau  # the actuator
+        return d
+
+
+def closed_forms(L, a, tau):
+    w180 = math.sqrt(a / tau)
+    # atan(w/a) + atan(w tau) = pi/4  <=>  (tau/a) w^2 + (1/a + tau) w - 1 = 0
+    A, B = tau / a, 1.0 / a + tau
+    w135 = (-B + math.sqrt(B * B + 4.0 * A)) / (2.0 * A)
+    phase = lambda w: -math.pi / 2 - math.atan(w / a) - math.atan(w * tau)
+    tau_p = -(phase(2 * w180) + math.pi) / (2 * w180)
+    return w180, w135, tau_p
+
+
+def test_a_python_model_with_a_known_roll_response_gives_its_closed_forms():
+    model = LaggedRollAxis()
+    report = tss_inverse.hq(model)
+    roll = report["bandwidth"]["roll"]
+    w180, w135, tau_p = closed_forms(model.L, model.a, model.tau)
+    assert roll["omega_180_rad_s"] == pytest.approx(w180, rel=1e-4)
+    assert roll["omega_bw_phase_rad_s"] == pytest.approx(w135, rel=1e-4)
+    assert roll["phase_delay_s"] == pytest.approx(tau_p, rel=1e-4)
+    # Heave: V_D' = -5 delta_C - 0.3 V_D, so hdot = (5 / 0.3) (1 - exp(-0.3 t)).
+    assert report["heave"]["T_hdot_eq_s"] == pytest.approx(1 / 0.3, rel=1e-3)
+    assert report["heave"]["tau_hdot_eq_s"] == pytest.approx(0.0, abs=1e-3)
+    # An equivalent delay d adds -omega d to the phase: at the new crossing the closed form
+    # holds with it (a factor of 2 in the delay would move this crossing by about 20 %).
+    d = 0.05
+    delayed = tss_inverse.hq(model, equivalent_delay_s=d)["bandwidth"]["roll"]
+    w = delayed["omega_180_rad_s"]
+    assert -math.pi / 2 - math.atan(w / model.a) - math.atan(w * model.tau) - w * d == \
+        pytest.approx(-math.pi, abs=1e-6)
+
+
+def test_an_acah_response_type_gives_the_command_models_bandwidth():
+    report = tss_inverse.hq("bo105_nonlinear", response_type={
+        "roll": {"type": "attitude", "natural_frequency_rad_s": 3.0, "damping": 0.7}})
+    roll = report["bandwidth"]["roll"]
+    assert roll["response"] == "attitude command (ACAH) model"
+    assert roll["omega_bw_rad_s"] == pytest.approx(3.0 * (0.7 + math.sqrt(0.7**2 + 1)), rel=1e-4)
+    assert roll["omega_180_rad_s"] is None and roll["phase_delay_s"] is None
+    assert report["bandwidth"]["pitch"]["response"] == "bare airframe"
+
+
+def test_hq_is_what_the_command_prints():
+    printed = subprocess.run(
+        [str(tss_inverse._paths.COMMAND), "hq", "bo105_nonlinear", "--speed", "0", "--json"],
+        capture_output=True, text=True, check=True).stdout
+    assert json.loads(printed) == tss_inverse.hq("bo105_nonlinear", speed_mps=0.0)
+
+
+@pytest.mark.parametrize("response_type, field", [
+    ({"roll": {"type": "acah"}}, "response_type.roll.type"),
+    ({"pitch": {"type": "rate", "time_constant_s": -0.3}}, "response_type.pitch.time_constant_s"),
+    ({"roll": {"type": "attitude", "natural_frequency_rad_s": 4, "damping": 0}},
+     "response_type.roll.damping"),
+    ({"heave": {"type": "rate"}}, "response_type.heave.time_constant_s"),
+])
+def test_bad_response_types_are_located_errors(response_type, field):
+    with pytest.raises(ValueError, match=field.replace(".", r"\.")):
+        tss_inverse.hq("bo105", response_type=response_type)
+
+
+def test_bad_numbers_are_errors():
+    with pytest.raises(ValueError, match="equivalent_delay_s"):
+        tss_inverse.hq("bo105", equivalent_delay_s=-0.1)
+    with pytest.raises(ValueError, match="speed_mps"):
+        tss_inverse.hq("bo105", speed_mps=float("nan"))

@@ -1,0 +1,82 @@
+// The response_type section (response_type_file.hpp).
+#include "tss/io/response_type_file.hpp"
+
+#include "text_file.hpp"
+#include "yaml_fields.hpp"
+
+namespace tss::io {
+
+namespace {
+
+// One axis's command model; heave accepts the rate type alone.
+hq::CommandModel read_command_model(const detail::FieldReader& r, const YAML::Node& node,
+                                    const std::string& field, bool rate_only) {
+  if (!node.IsMap()) r.fail(node, field + ": expected a mapping with a type");
+  const YAML::Node type = r.require(node, "type", field + ".type");
+  const std::string name = type.IsScalar() ? type.Scalar() : "";
+  hq::CommandModel model;
+  if (name == "rate") {
+    r.reject_unknown_keys(node, {"type", "time_constant_s", "rate_per_stick_rad_s"}, field);
+    hq::RateCommand c;
+    c.time_constant_s = r.positive(r.require(node, "time_constant_s", field + ".time_constant_s"),
+                                   field + ".time_constant_s");
+    if (node["rate_per_stick_rad_s"])
+      c.rate_per_stick_rad_s = r.number(node["rate_per_stick_rad_s"], field + ".rate_per_stick_rad_s");
+    if (const char* problem = hq::check(c)) r.fail(node, field + ": " + problem);
+    model = c;
+  } else if (name == "attitude" && !rate_only) {
+    r.reject_unknown_keys(node, {"type", "natural_frequency_rad_s", "damping",
+                                 "attitude_per_stick_rad"}, field);
+    hq::AttitudeCommand c;
+    c.natural_frequency_rad_s =
+        r.positive(r.require(node, "natural_frequency_rad_s", field + ".natural_frequency_rad_s"),
+                   field + ".natural_frequency_rad_s");
+    c.damping = r.positive(r.require(node, "damping", field + ".damping"), field + ".damping");
+    if (node["attitude_per_stick_rad"])
+      c.attitude_per_stick_rad =
+          r.number(node["attitude_per_stick_rad"], field + ".attitude_per_stick_rad");
+    if (const char* problem = hq::check(c)) r.fail(node, field + ": " + problem);
+    model = c;
+  } else {
+    r.fail(type, field + ".type: expected " + std::string(rate_only ? "rate" : "rate or attitude") +
+                     ", got '" + name + "'");
+  }
+  return model;
+}
+
+}  // namespace
+
+ResponseTypeSection parse_response_type_section(const std::string& yaml_text,
+                                                const std::string& file_label) {
+  return detail::with_yaml_errors_located(file_label, [&] {
+    const YAML::Node root = detail::load_document(yaml_text, file_label);
+    const detail::FieldReader r{file_label};
+    if (!root.IsMap() || !root["response_type"]) r.fail(root, "no response_type section in the file");
+    const YAML::Node section = root["response_type"];
+    r.reject_unknown_keys(section, {"equivalent_delay_s", "roll", "pitch", "yaw", "heave"},
+                          "response_type");
+    ResponseTypeSection s;
+    if (section["equivalent_delay_s"]) {
+      const double d = r.number(section["equivalent_delay_s"], "response_type.equivalent_delay_s");
+      if (d < 0.0)
+        r.fail(section["equivalent_delay_s"], "response_type.equivalent_delay_s: must not be negative");
+      s.equivalent_delay_s = d;
+    }
+    if (section["roll"])
+      s.types.roll = read_command_model(r, section["roll"], "response_type.roll", false);
+    if (section["pitch"])
+      s.types.pitch = read_command_model(r, section["pitch"], "response_type.pitch", false);
+    if (section["yaw"])  // yaw: rate command with heading hold
+      s.types.yaw = read_command_model(r, section["yaw"], "response_type.yaw", true);
+    if (section["heave"])
+      s.types.heave = std::get<hq::RateCommand>(
+          read_command_model(r, section["heave"], "response_type.heave", true));
+    return s;
+  });
+}
+
+ResponseTypeSection load_response_type_file(const std::string& path) {
+  return parse_response_type_section(read_text_file(path, "response-type file"), path);
+}
+
+}  // namespace tss::io

@@ -1,0 +1,320 @@
+// The small-amplitude criteria (include/tss/hq): closed forms, a published case, the heave
+// fit, a state-space realisation against its transfer function, and the model route.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <complex>
+#include <nlohmann/json.hpp>
+#include <fstream>
+#include <numbers>
+
+#include "cli_fixtures.hpp"
+#include "tss/core/state.hpp"
+#include "tss/hq/small_amplitude.hpp"
+#include "tss/io/hq_report.hpp"
+#include "tss/io/input_error.hpp"
+#include "tss/io/response_type_file.hpp"
+
+namespace {
+
+using tss::hq::Complex;
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+// phi / delta_A = L / (s (s + a) (tau s + 1)): a roll-rate damper with an actuator lag.
+struct LagRollAxis {
+  double L = 10.0, a = 2.0, tau = 0.05;
+  Complex operator()(double w) const {
+    const Complex s(0.0, w);
+    return L / (s * (s + a) * (tau * s + 1.0));
+  }
+  double omega_180() const { return std::sqrt(a / tau); }
+  // atan(w/a) + atan(w tau) = 45 deg: w^2 tau / a + w (1/a + tau) - 1 = 0.
+  double omega_135() const {
+    const double A = tau / a, B = 1.0 / a + tau;
+    return (-B + std::sqrt(B * B + 4.0 * A)) / (2.0 * A);
+  }
+  double phase_deg(double w) const { return -90.0 - kDeg * (std::atan(w / a) + std::atan(w * tau)); }
+  double tau_p() const {
+    const double w2 = 2.0 * omega_180();
+    return -(phase_deg(w2) + 180.0) / (kDeg * w2);
+  }
+  // |H(w)| = 2 |H(w_180)| (6.02 dB; +6 dB exactly: 10^(6/20)): w^2 (w^2 + a^2) (tau^2 w^2 + 1)
+  // = D, a cubic in u = w^2 solved by the companion matrix's eigenvalues.
+  double omega_gain() const {
+    const double w = omega_180();
+    const double D = w * w * (w * w + a * a) * (tau * tau * w * w + 1.0) / std::pow(10.0, 0.6);
+    // tau^2 u^3 + (1 + a^2 tau^2) u^2 + a^2 u - D = 0
+    const double c2 = (1.0 + a * a * tau * tau) / (tau * tau), c1 = a * a / (tau * tau),
+                 c0 = -D / (tau * tau);
+    Eigen::Matrix3d companion;
+    companion << -c2, -c1, -c0, 1, 0, 0, 0, 1, 0;
+    const Eigen::Vector3cd u = companion.eigenvalues();
+    for (int i = 0; i < 3; ++i)
+      if (std::abs(u(i).imag()) < 1e-9 && u(i).real() > 0.0) return std::sqrt(u(i).real());
+    return NAN;
+  }
+};
+
+TEST(HqBandwidth, ThirdOrderRollAxisMatchesItsClosedForms) {
+  const LagRollAxis axis;
+  const auto b = tss::hq::bandwidth(axis);
+  ASSERT_TRUE(b.omega_180_rad_s && b.omega_bw_phase_rad_s && b.omega_bw_gain_rad_s &&
+              b.phase_delay_s);
+  EXPECT_NEAR(*b.omega_180_rad_s / axis.omega_180(), 1.0, 1e-4);
+  EXPECT_NEAR(*b.omega_bw_phase_rad_s / axis.omega_135(), 1.0, 1e-4);
+  EXPECT_NEAR(*b.omega_bw_gain_rad_s / axis.omega_gain(), 1.0, 1e-4);
+  EXPECT_NEAR(*b.phase_delay_s / axis.tau_p(), 1.0, 1e-4);
+  // Rate response type: the lesser of the two bandwidths.
+  EXPECT_EQ(*b.omega_bw_rad_s, std::min(*b.omega_bw_phase_rad_s, *b.omega_bw_gain_rad_s));
+  EXPECT_TRUE(b.undefined_because.empty());
+}
+
+TEST(HqBandwidth, ADelayAddsItsPhaseToThePhaseDelay) {
+  // A pure delay d adds -omega d rad at every frequency: at a fixed omega_180 the phase delay
+  // gains exactly d. Put the delay on a response whose omega_180 it does not move: the
+  // crossing is recomputed, so compare with the closed form at the new crossing instead.
+  const LagRollAxis axis;
+  const double d = 0.04;
+  const auto b = tss::hq::bandwidth(tss::hq::delayed(axis, d));
+  ASSERT_TRUE(b.omega_180_rad_s && b.phase_delay_s);
+  const double w = *b.omega_180_rad_s;
+  EXPECT_NEAR(axis.phase_deg(w) - kDeg * w * d, -180.0, 1e-6);
+  const double expected = -(axis.phase_deg(2 * w) - kDeg * 2 * w * d + 180.0) / (kDeg * 2 * w);
+  EXPECT_NEAR(*b.phase_delay_s / expected, 1.0, 1e-6);
+  EXPECT_LT(w, axis.omega_180());  // the delay brings the crossing down
+}
+
+TEST(HqBandwidth, PublishedFixedWingCase) {
+  // G = (1 + 0.5 s) / (s (s^2 + 5.6 s + 16) (1 + s / 25)): omega_135 = 4.5832,
+  // omega_180 = 10.129 rad/s, tau_p = 0.0246 s (an open bandwidth calculator's test case).
+  const auto g = [](double w) {
+    const Complex s(0.0, w);
+    return (1.0 + 0.5 * s) / (s * (s * s + 5.6 * s + 16.0) * (1.0 + s / 25.0));
+  };
+  const auto b = tss::hq::bandwidth(g);
+  ASSERT_TRUE(b.omega_180_rad_s && b.omega_bw_phase_rad_s && b.phase_delay_s);
+  EXPECT_NEAR(*b.omega_bw_phase_rad_s, 4.5832, 5e-5);
+  EXPECT_NEAR(*b.omega_180_rad_s, 10.129, 5e-4);
+  EXPECT_NEAR(*b.phase_delay_s, 0.0246, 5e-5);
+}
+
+TEST(HqBandwidth, AcahCommandModelAloneHasItsClosedFormPhaseBandwidthAndNoOmega180) {
+  for (const double zeta : {0.5, 0.707, 1.0}) {
+    const tss::hq::AttitudeCommand acah{.natural_frequency_rad_s = 3.0, .damping = zeta};
+    tss::hq::BandwidthOptions o;
+    o.response_type = tss::hq::ResponseType::kAttitude;
+    const auto b = tss::hq::bandwidth(tss::hq::command_model_response(acah, 0.0), o);
+    ASSERT_TRUE(b.omega_bw_phase_rad_s);
+    EXPECT_NEAR(*b.omega_bw_phase_rad_s / (3.0 * (zeta + std::sqrt(zeta * zeta + 1.0))), 1.0, 1e-4);
+    EXPECT_EQ(b.omega_bw_rad_s, b.omega_bw_phase_rad_s);  // attitude type: the phase bandwidth
+    // Second order without delay: the phase tends to -180 deg and never reaches it.
+    EXPECT_FALSE(b.omega_180_rad_s);
+    EXPECT_FALSE(b.phase_delay_s);
+    EXPECT_FALSE(b.undefined_because.empty());
+  }
+}
+
+TEST(HqBandwidth, RateCommandModelWithDelayHasTheFirstOrderPlusDelayCrossing) {
+  // K / (s (T s + 1)) e^(-d s): -90 - atan(w T) - w d = -180 deg, solved here by bisection.
+  const tss::hq::RateCommand rate{.time_constant_s = 0.3};
+  const double d = 0.1;
+  const auto b = tss::hq::bandwidth(tss::hq::command_model_response(rate, d));
+  ASSERT_TRUE(b.omega_180_rad_s);
+  double lo = 0.1, hi = 100.0;
+  for (int i = 0; i < 200; ++i) {
+    const double m = 0.5 * (lo + hi);
+    (std::atan(m * 0.3) + m * d > std::numbers::pi / 2 ? hi : lo) = m;
+  }
+  EXPECT_NEAR(*b.omega_180_rad_s / lo, 1.0, 1e-6);
+}
+
+TEST(HqStateSpace, RealisationMatchesItsTransferFunctionAndSignIsThePilots) {
+  // (phi, p, actuator): actuator' = (u - actuator) / tau, p' = -a p + L actuator, phi' = p.
+  const LagRollAxis axis;
+  Eigen::MatrixXd A(3, 3);
+  A << 0, 1, 0, 0, -axis.a, axis.L, 0, 0, -1.0 / axis.tau;
+  for (const double sign : {1.0, -1.0}) {
+    const Eigen::VectorXd b = Eigen::Vector3d(0, 0, sign / axis.tau);
+    const tss::hq::StateSpaceResponse h(A, b, Eigen::RowVector3d(1, 0, 0));
+    EXPECT_EQ(h.initial_sign(), sign);
+    for (const double w : {0.3, 1.0, 6.0, 30.0})
+      EXPECT_LT(std::abs(h(w) - sign * axis(w)), 1e-12 * std::abs(axis(w)));
+  }
+}
+
+// The same axis inside a 13-state linearisation (the 13th state the actuator), through the
+// criteria's own route: the pilot's sign, bandwidth, omega_180 and phase delay.
+TEST(HqStateSpace, SmallAmplitudeCriteriaOfAnEmbeddedAxis) {
+  const LagRollAxis axis;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(13, 13), B = Eigen::MatrixXd::Zero(13, 4);
+  A(tss::core::kPhi, tss::core::kP) = 1.0;
+  A(tss::core::kP, tss::core::kP) = -axis.a;
+  A(tss::core::kP, 12) = axis.L;
+  A(12, 12) = -1.0 / axis.tau;
+  B(12, tss::core::kDeltaA) = -1.0 / axis.tau;  // a negative control sense
+  B(tss::core::kVD, tss::core::kDeltaC) = -4.0;  // hdot = 4 t: an integrator
+  A(tss::core::kVD, tss::core::kVD) = -0.5;      // now hdot = 8 (1 - e^(-t/2))
+  const auto c = tss::hq::small_amplitude_criteria(A, B);
+  EXPECT_EQ(c.roll.control_sign, -1.0);
+  ASSERT_TRUE(c.roll.bandwidth.omega_180_rad_s && c.roll.bandwidth.phase_delay_s);
+  EXPECT_NEAR(*c.roll.bandwidth.omega_180_rad_s / axis.omega_180(), 1.0, 1e-4);
+  EXPECT_NEAR(*c.roll.bandwidth.phase_delay_s / axis.tau_p(), 1.0, 1e-4);
+  EXPECT_NEAR(c.heave.gain, 8.0, 1e-3);
+  EXPECT_NEAR(c.heave.time_constant_s, 2.0, 1e-3);
+  EXPECT_NEAR(c.heave.delay_s, 0.0, 1e-3);
+  // Pitch and yaw have no control: nothing is defined, nothing throws.
+  EXPECT_FALSE(c.pitch.bandwidth.omega_bw_rad_s);
+  EXPECT_FALSE(c.yaw.bandwidth.omega_180_rad_s);
+}
+
+TEST(HqHeaveFit, RecoversAFirstOrderPlusDelayResponse) {
+  const double K = 3.2, T = 1.7, tau = 0.12;
+  std::vector<double> t, y;
+  for (int i = 0; i <= 500; ++i) {
+    t.push_back(0.01 * i);
+    y.push_back(t.back() > tau ? K * (1.0 - std::exp(-(t.back() - tau) / T)) : 0.0);
+  }
+  const auto fit = tss::hq::fit_heave_response(t, y);
+  EXPECT_NEAR(fit.gain / K, 1.0, 1e-4);
+  EXPECT_NEAR(fit.time_constant_s / T, 1.0, 1e-4);
+  EXPECT_NEAR(fit.delay_s / tau, 1.0, 1e-4);
+  EXPECT_LT(fit.rms_error, 1e-6 * fit.rms_response);
+}
+
+TEST(HqOptions, BadCommandModelsAreRefused) {
+  EXPECT_NE(tss::hq::check(tss::hq::RateCommand{.time_constant_s = -0.3}), nullptr);
+  EXPECT_NE(tss::hq::check(tss::hq::AttitudeCommand{.damping = 0.0}), nullptr);
+  tss::hq::SmallAmplitudeOptions o;
+  o.equivalent_delay_s = -0.1;
+  EXPECT_NE(o.check(), nullptr);
+  o = {};
+  o.response_types.roll = tss::hq::AttitudeCommand{.damping = 0.0};
+  EXPECT_THROW(tss::hq::small_amplitude_criteria(Eigen::MatrixXd::Zero(12, 12),
+                                                 Eigen::MatrixXd::Zero(12, 4), o),
+               std::invalid_argument);
+}
+
+TEST(HqResponseTypeFile, ReadsEveryAxisAndLocatesItsErrors) {
+  const auto s = tss::io::parse_response_type_section(
+      "response_type:\n"
+      "  equivalent_delay_s: 0.1\n"
+      "  roll: {type: attitude, natural_frequency_rad_s: 4.0, damping: 0.707}\n"
+      "  pitch: {type: rate, time_constant_s: 0.3}\n"
+      "  yaw: {type: rate, time_constant_s: 0.25}\n"
+      "  heave: {type: rate, time_constant_s: 2.5}\n",
+      "rt.yaml");
+  ASSERT_TRUE(s.types.roll && s.types.pitch && s.types.yaw && s.types.heave);
+  EXPECT_EQ(std::get<tss::hq::AttitudeCommand>(*s.types.roll).natural_frequency_rad_s, 4.0);
+  EXPECT_EQ(std::get<tss::hq::RateCommand>(*s.types.yaw).time_constant_s, 0.25);
+  EXPECT_EQ(s.types.heave->time_constant_s, 2.5);
+  EXPECT_EQ(*s.equivalent_delay_s, 0.1);
+  const auto error_of = [](const std::string& text) {
+    try {
+      tss::io::parse_response_type_section(text, "rt.yaml");
+    } catch (const tss::io::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error_of("response_type:\n  roll: {type: acah}\n").find("rt.yaml:2"),
+            std::string::npos);
+  EXPECT_NE(error_of("response_type:\n  roll: {type: acah}\n").find("response_type.roll.type"),
+            std::string::npos);
+  EXPECT_NE(error_of("response_type:\n  pitch:\n    type: rate\n    time_constant_s: -0.3\n")
+                .find("rt.yaml:4"),
+            std::string::npos);
+  EXPECT_NE(error_of("response_type:\n  roll: {type: attitude, natural_frequency_rad_s: 4, "
+                     "damping: 0}\n")
+                .find("damping"),
+            std::string::npos);
+  EXPECT_NE(error_of("response_type:\n  yaw: {type: attitude, natural_frequency_rad_s: 4, "
+                     "damping: 0.7}\n")
+                .find("expected rate"),
+            std::string::npos);
+  EXPECT_NE(error_of("response_type:\n  collective: {type: rate}\n").find("unknown key"),
+            std::string::npos);
+  EXPECT_NE(error_of("other: 1\n").find("no response_type section"), std::string::npos);
+}
+
+// The model route: the nonlinear Bo-105 trimmed at hover, linearised, its criteria as JSON.
+TEST(HqReport, Bo105NonlinearAtHoverGivesItsCriteriaAndADelayLowersEveryOmega180) {
+  const auto bare = nlohmann::json::parse(tss::io::hq_report("bo105_nonlinear", 0.0).json);
+  ASSERT_EQ(bare["trim"]["status"], "converged");
+  tss::hq::SmallAmplitudeOptions o;
+  o.equivalent_delay_s = 0.1;
+  const auto delayed = nlohmann::json::parse(tss::io::hq_report("bo105_nonlinear", 0.0, o).json);
+  for (const char* axis : {"roll", "pitch", "yaw"}) {
+    const auto& d = delayed["bandwidth"][axis];
+    SCOPED_TRACE(axis);
+    ASSERT_FALSE(d["omega_180_rad_s"].is_null());
+    ASSERT_FALSE(d["phase_delay_s"].is_null());
+    const auto& b = bare["bandwidth"][axis];
+    if (!b["omega_180_rad_s"].is_null()) {
+      EXPECT_LT(d["omega_180_rad_s"].get<double>(), b["omega_180_rad_s"].get<double>());
+    }
+    if (!b["omega_bw_phase_rad_s"].is_null()) {
+      EXPECT_LE(d["omega_bw_phase_rad_s"].get<double>(), b["omega_bw_phase_rad_s"].get<double>());
+    }
+  }
+  EXPECT_GT(bare["heave"]["K_hdot_mps_per_control_unit"].get<double>(), 0.0);  // collective up, the aircraft climbs
+  EXPECT_NEAR(delayed["heave"]["tau_hdot_eq_s"].get<double>() -
+                  bare["heave"]["tau_hdot_eq_s"].get<double>(),
+              0.1, 0.02);
+}
+
+// The command: the shipped example's ACAH roll behind its 0.03 s delay against the closed
+// form written here (-atan2(2 zeta w_n w, w_n^2 - w^2) - w d = -135 deg, by bisection), the
+// text output, and located errors.
+TEST(HqCommand, ResponseTypeFileGivesTheCommandModelsBandwidthAndErrorsAreLocated) {
+  const std::string example = tss_test::data_dir() + "/../examples/hq/acah_response_types.yaml";
+  const auto json = tss_test::run("hq bo105_nonlinear --response-type '" + example + "' --json",
+                                  "hq_json");
+  ASSERT_EQ(json.exit_code, 0) << json.output;
+  const auto j = nlohmann::json::parse(json.output);
+  double lo = 0.1, hi = 50.0;
+  for (int i = 0; i < 200; ++i) {
+    const double w = 0.5 * (lo + hi);
+    const double phase = -std::atan2(2.0 * 0.707 * 4.0 * w, 16.0 - w * w) - w * 0.03;
+    (phase > -0.75 * std::numbers::pi ? lo : hi) = w;
+  }
+  EXPECT_NEAR(j["bandwidth"]["roll"]["omega_bw_rad_s"].get<double>() / lo, 1.0, 1e-6);
+  EXPECT_EQ(j["equivalent_delay_s"], 0.03);
+  EXPECT_NEAR(j["heave"]["T_hdot_eq_s"].get<double>(), 2.5, 1e-4);
+  EXPECT_NEAR(j["heave"]["tau_hdot_eq_s"].get<double>(), 0.03, 1e-4);
+
+  const auto text = tss_test::run("hq bo105 --speed-kt 60 --equivalent-delay 0.1", "hq_text");
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_NE(text.output.find("attitude bandwidth and phase delay"), std::string::npos);
+  EXPECT_NE(text.output.find("(60.0 kt)"), std::string::npos);
+
+  const tss_test::fs::path bad = tss_test::fs::temp_directory_path() / "tss_hq_bad_response_type.yaml";
+  std::ofstream(bad) << "response_type:\n  roll:\n    type: attitude\n"
+                        "    natural_frequency_rad_s: 4\n    damping: 0\n";
+  const auto error = tss_test::run("hq bo105 --response-type '" + bad.string() + "'", "hq_bad");
+  EXPECT_EQ(error.exit_code, 2);
+  EXPECT_NE(error.output.find(bad.string() + ":5"), std::string::npos) << error.output;
+  EXPECT_NE(error.output.find("response_type.roll.damping"), std::string::npos) << error.output;
+  EXPECT_EQ(tss_test::run("hq bo105 --speed 3 --speed-kt 6", "hq_usage").exit_code, 1);
+  EXPECT_EQ(tss_test::run("hq no_such_model", "hq_model").exit_code, 2);
+}
+
+// Refining the frequency grid does not move the answers (the crossings are bisected to 1e-15;
+// the grid only has to be fine enough to see each crossing).
+TEST(HqReport, AnswersDoNotMoveWithTheFrequencyGrid) {
+  tss::hq::SmallAmplitudeOptions coarse, fine;
+  coarse.equivalent_delay_s = fine.equivalent_delay_s = 0.1;
+  coarse.bandwidth.points_per_decade = 50;
+  fine.bandwidth.points_per_decade = 800;
+  const auto a = nlohmann::json::parse(tss::io::hq_report("lynx_nonlinear", 0.0, coarse).json);
+  const auto b = nlohmann::json::parse(tss::io::hq_report("lynx_nonlinear", 0.0, fine).json);
+  for (const char* axis : {"roll", "pitch", "yaw"})
+    for (const char* key : {"omega_bw_rad_s", "omega_180_rad_s", "phase_delay_s"}) {
+      SCOPED_TRACE(std::string(axis) + " " + key);
+      ASSERT_FALSE(a["bandwidth"][axis][key].is_null());
+      EXPECT_NEAR(a["bandwidth"][axis][key].get<double>(), b["bandwidth"][axis][key].get<double>(),
+                  1e-9);
+    }
+}
+
+}  // namespace
