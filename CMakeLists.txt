@@ -82,6 +82,7 @@ add_library(tss_inverse_core
   src/numerics/eigenvalues.cpp
   src/analysis/transmission_zeros.cpp
   src/hq/small_amplitude.cpp
+  src/hq/spectral_estimate.cpp
   src/sim/cvode_integrator.cpp)
 add_library(tss_inverse::core ALIAS tss_inverse_core)
 target_include_directories(tss_inverse_core PUBLIC
@@ -107,7 +108,8 @@ set_target_properties(tss_inverse_models PROPERTIES POSITION_INDEPENDENT_CODE ON
 
 # tss_inverse::io: maneuver and model files, expressions, tables, CSV and JSON output.
 add_library(tss_inverse_io ${TSS_INPUT_SOURCES} src/io/run_output.cpp src/io/mte_report.cpp src/io/agility.cpp src/io/solve_maneuver.cpp
-  src/io/trim_report.cpp src/io/hq_report.cpp src/io/response_type_file.cpp)
+  src/io/trim_report.cpp src/io/hq_report.cpp src/io/response_type_file.cpp
+  src/io/hq_sweep.cpp)
 add_library(tss_inverse::io ALIAS tss_inverse_io)
 target_link_libraries(tss_inverse_io
   PUBLIC tss_inverse_models
@@ -126,6 +128,9 @@ set_target_properties(tss_inverse_io PROPERTIES POSITION_INDEPENDENT_CODE ON EXP
 # The registry's file is compiled alone whether or not the JSBSim adapter gives it definitions
 # (cmake/Jsbsim.cmake), so that switching the adapter on does not reshuffle the batches.
 set_source_files_properties(src/io/model_registry.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# The sweep instantiates a forward simulation of every model: compiled alone, so that it does
+# not lengthen one batch (or recompile one when it changes).
+set_source_files_properties(src/io/hq_sweep.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 if(TSS_WITH_JSBSIM)
   include(cmake/Jsbsim.cmake)

@@ -11,7 +11,9 @@
 
 #include "cli_fixtures.hpp"
 #include "tss/core/state.hpp"
+#include "tss/hq/frequency_sweep.hpp"
 #include "tss/hq/small_amplitude.hpp"
+#include "tss/hq/spectral_estimate.hpp"
 #include "tss/io/hq_report.hpp"
 #include "tss/io/input_error.hpp"
 #include "tss/io/response_type_file.hpp"
@@ -261,6 +263,62 @@ TEST(HqReport, Bo105NonlinearAtHoverGivesItsCriteriaAndADelayLowersEveryOmega180
   EXPECT_NEAR(delayed["heave"]["tau_hdot_eq_s"].get<double>() -
                   bare["heave"]["tau_hdot_eq_s"].get<double>(),
               0.1, 0.02);
+}
+
+// Identification in a closed loop: y = u1 / (s + 1) + 2 u2 / (s + 3), each input swept in its
+// own record while a feedback u = -0.5 y moves the other. The single-input estimate of y / u1
+// from the first record counts the feedback's share as u1's; the multi-input estimate over both
+// records recovers both responses.
+TEST(HqSpectral, MultiInputEstimateRemovesTheFeedbacksShare) {
+  tss::hq::SweepOptions chirp;
+  chirp.omega_start_rad_s = 0.2;
+  chirp.omega_end_rad_s = 20.0;
+  const double h = 0.004, dt = 0.02;
+  std::vector<tss::hq::MultiInputRecord> records;
+  for (int swept = 0; swept < 2; ++swept) {
+    tss::hq::MultiInputRecord r{{{}, {}}, {}};
+    double x1 = 0.0, x2 = 0.0;
+    const auto inputs = [&](double t, double a, double b) {
+      const double y = a + b, c = chirp.chirp(t);
+      return std::pair{swept == 0 ? c : -0.5 * y, swept == 1 ? c : -0.5 * y};
+    };
+    const auto f = [&](double t, double a, double b) {
+      const auto [u1, u2] = inputs(t, a, b);
+      return std::pair{-a + u1, -3.0 * b + 2.0 * u2};
+    };
+    for (int k = 0; k <= int(chirp.duration_s / h); ++k) {
+      const double t = k * h;
+      if (k % int(dt / h + 0.5) == 0) {
+        const auto [u1, u2] = inputs(t, x1, x2);
+        r.inputs[0].push_back(u1);
+        r.inputs[1].push_back(u2);
+        r.output.push_back(x1 + x2);
+      }
+      const auto [a1, b1] = f(t, x1, x2);
+      const auto [a2, b2] = f(t + h / 2, x1 + h / 2 * a1, x2 + h / 2 * b1);
+      const auto [a3, b3] = f(t + h / 2, x1 + h / 2 * a2, x2 + h / 2 * b2);
+      const auto [a4, b4] = f(t + h, x1 + h * a3, x2 + h * b3);
+      x1 += h / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
+      x2 += h / 6 * (b1 + 2 * b2 + 2 * b3 + b4);
+    }
+    records.push_back(std::move(r));
+  }
+  const std::vector<double> omegas{1.0, 2.0, 5.0, 10.0};  // the band docs/hq.md compares
+  const auto miso = tss::hq::estimate_multi_input_response(records, dt, omegas);
+  const auto siso = tss::hq::estimate_frequency_response(records[0].inputs[0], records[0].output,
+                                                         dt, omegas);
+  double siso_worst_dB = 0.0;
+  for (std::size_t i = 0; i < omegas.size(); ++i) {
+    const Complex s(0.0, omegas[i]);
+    const Complex h1 = 1.0 / (s + 1.0), h2 = 2.0 / (s + 3.0);
+    SCOPED_TRACE(omegas[i]);
+    EXPECT_LT(std::abs(tss::hq::gain_dB(miso.response[i][0] / h1)), 0.2);
+    EXPECT_LT(std::abs(tss::hq::phase_deg(miso.response[i][0] / h1)), 1.0);
+    EXPECT_LT(std::abs(tss::hq::gain_dB(miso.response[i][1] / h2)), 0.2);
+    EXPECT_GT(miso.coherence[i], 0.95);
+    siso_worst_dB = std::max(siso_worst_dB, std::abs(tss::hq::gain_dB(siso.response[i] / h1)));
+  }
+  EXPECT_GT(siso_worst_dB, 1.0);  // the bias the multi-input estimate removes
 }
 
 // The command: the shipped example's ACAH roll behind its 0.03 s delay against the closed

@@ -4,11 +4,14 @@
 
   python3 tools/hq_table.py [--models bo105,...] [--speeds-kt 0,60] [--delays 0,0.1]
         [--response-type FILE]
+  python3 tools/hq_table.py --sweep [--models ...] [--speeds-kt 0,60] [--sweep-duration S]
 
 One table per axis (roll, pitch, yaw): bandwidth (the lesser of gain and phase bandwidth for a
 bare airframe, a rate response), phase bandwidth, omega_180 and phase delay, "-" where the
-criterion is undefined (docs/hq.md says why); then the heave fit and the couplings. Standard
-library only (tools/_fly.py has the command's path)."""
+criterion is undefined (docs/hq.md says why); then the heave fit and the couplings. With
+--sweep: per model, speed and axis, how far the frequency response identified from simulated
+sweeps of the model is from the linearisation's (`tss_inverse hq --sweep`). Standard library
+only (tools/_fly.py has the command's path)."""
 import argparse
 import json
 import pathlib
@@ -21,9 +24,9 @@ from _fly import command  # noqa: E402
 MODELS = "bo105,lynx,puma,bo105_nonlinear,lynx_nonlinear,puma_nonlinear"
 
 
-def hq(model, speed_kt, delay, response_type):
+def hq(model, speed_kt, delay, response_type, extra=()):
     args = [str(command()), "hq", model, "--speed-kt", str(speed_kt),
-            "--equivalent-delay", str(delay), "--json"]
+            "--equivalent-delay", str(delay), "--json", *extra]
     if response_type:
         args += ["--response-type", response_type]
     done = subprocess.run(args, capture_output=True, text=True)
@@ -42,7 +45,12 @@ def main():
     p.add_argument("--speeds-kt", default="0,60")
     p.add_argument("--delays", default="0,0.1")
     p.add_argument("--response-type", default="")
+    p.add_argument("--sweep", action="store_true")
+    p.add_argument("--sweep-duration", default="120")
     a = p.parse_args()
+    if a.sweep:
+        sweep_table(a)
+        return
     runs = []
     for model in a.models.split(","):
         for speed in a.speeds_kt.split(","):
@@ -70,6 +78,21 @@ def main():
         print(f"| {model} | {speed} | {delay} | {T} | {h['tau_hdot_eq_s']:.3f} | "
               f"{cell(c['pitch_due_to_roll'], 2)} | {cell(c['roll_due_to_pitch'], 2)} | "
               f"{cell(c['yaw_rate_per_collective_rad_s_per_control_unit'], 2)} |")
+
+
+def sweep_table(a):
+    print("| model | speed (kt) | axis | points compared | largest gain difference (dB) | "
+          "largest phase difference (deg) |")
+    print("|---|---:|---|---:|---:|---:|")
+    for model in a.models.split(","):
+        for speed in a.speeds_kt.split(","):
+            s = hq(model, float(speed), 0.0, "", ["--sweep", "--sweep-duration",
+                                                  a.sweep_duration])["sweep"]
+            for axis in ("roll", "pitch", "yaw"):
+                x = s[axis]
+                print(f"| {model} | {speed} | {axis} | {x['compared_points']} | "
+                      f"{cell(x['largest_gain_difference_dB'], 2)} | "
+                      f"{cell(x['largest_phase_difference_deg'], 1)} |")
 
 
 if __name__ == "__main__":

@@ -32,6 +32,31 @@ void print_axis(const char* name, const nlohmann::json& a) {
     std::printf("        (%s)\n", a["undefined_because"].get<std::string>().c_str());
 }
 
+void print_sweep(const nlohmann::json& s) {
+  if (s.contains("message")) {
+    std::printf("sweep: %s\n", s["message"].get<std::string>().c_str());
+    return;
+  }
+  std::printf("sweep (%.0f s, %.3g-%.3g rad/s) beside the linearisation, %.3g-%.3g rad/s where "
+              "the coherence is at least %.2f:\n",
+              s["duration_s"].get<double>(), s["omega_rad_s"][0].get<double>(),
+              s["omega_rad_s"][1].get<double>(), s["compare_band_rad_s"][0].get<double>(),
+              s["compare_band_rad_s"][1].get<double>(), s["coherence_needed"].get<double>());
+  for (const char* axis : {"roll", "pitch", "yaw"}) {
+    const auto& a = s[axis];
+    if (a.contains("message")) {
+      std::printf("  %-5s %s\n", axis, a["message"].get<std::string>().c_str());
+      continue;
+    }
+    std::printf("  %-5s %d points: gain within %s dB, phase within %s deg\n", axis,
+                a["compared_points"].get<int>(),
+                value_text(a["largest_gain_difference_dB"], "%.2f").c_str(),
+                value_text(a["largest_phase_difference_deg"], "%.2f").c_str());
+  }
+  std::printf("  (attitudes within %.3f deg of trim in every sweep)\n",
+              s["largest_attitude_excursion_deg"].get<double>());
+}
+
 }  // namespace
 
 int hq_command(int argc, char** argv) {
@@ -40,7 +65,8 @@ int hq_command(int argc, char** argv) {
                "tss_inverse hq"};
   std::string model, response_type_file, environment_file;
   double speed_mps = 0.0, speed_kt = -1.0, delay_s = -1.0, floor_rad_s = -1.0;
-  bool json = false;
+  bool json = false, sweep = false;
+  double sweep_duration_s = 120.0;
   app.add_option("model", model, "built-in model name or model file")->required();
   auto* speed = app.add_option("--speed", speed_mps, "ground speed, m/s (default 0: hover)")
                     ->check(CLI::NonNegativeNumber);
@@ -58,6 +84,11 @@ int hq_command(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--environment", environment_file,
                  "trim in the steady air of this YAML file's environment section");
+  app.add_flag("--sweep", sweep,
+               "also identify each axis's response from a simulated frequency sweep of the "
+               "model and compare it with the linearisation's");
+  app.add_option("--sweep-duration", sweep_duration_s, "the sweep's length, s (default 120)")
+      ->check(CLI::PositiveNumber);
   app.add_flag("--json", json, "machine-readable output");
   try {
     app.parse(argc, argv);
@@ -76,7 +107,13 @@ int hq_command(int argc, char** argv) {
     if (speed_kt >= 0.0) speed_mps = core::knots_to_mps(speed_kt);
     const env::Environment environment =
         environment_file.empty() ? env::Environment{} : io::load_environment_file(environment_file);
-    const io::JsonReport report = io::hq_report(model, speed_mps, options, environment);
+    std::optional<hq::SweepOptions> sweep_options;
+    if (sweep) {
+      sweep_options.emplace();
+      sweep_options->duration_s = sweep_duration_s;
+    }
+    const io::JsonReport report =
+        io::hq_report(model, speed_mps, options, environment, sweep_options);
     if (json) {
       std::printf("%s\n", report.json.c_str());
       return report.converged ? kOk : kInverseFailed;
@@ -107,6 +144,7 @@ int hq_command(int argc, char** argv) {
                 value_text(c["yaw_rate_per_collective_rad_s_per_control_unit"], "%.3f (rad/s) per control unit").c_str());
     if (c.contains("note")) std::printf("  (%s)\n", c["note"].get<std::string>().c_str());
     if (h.contains("note")) std::printf("  (heave: %s)\n", h["note"].get<std::string>().c_str());
+    if (j.contains("sweep")) print_sweep(j["sweep"]);
     return report.converged ? kOk : kInverseFailed;
   } catch (const std::exception& e) {  // io::InputError included: its what() is FILE:LINE: ...
     std::fprintf(stderr, "error: %s\n", e.what());

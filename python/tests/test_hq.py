@@ -100,3 +100,22 @@ def test_bad_numbers_are_errors():
         tss_inverse.hq("bo105", equivalent_delay_s=-0.1)
     with pytest.raises(ValueError, match="speed_mps"):
         tss_inverse.hq("bo105", speed_mps=float("nan"))
+
+
+@pytest.mark.parametrize("speed_mps", [0.0, 60 * 1852 / 3600])
+def test_the_sweep_of_the_nonlinear_bo105_agrees_with_its_linearisation(speed_mps):
+    # The second route (docs/hq.md): frequency responses identified from simulated sweeps of the
+    # nonlinear model (one per control, multi-input conditioning) against the linearisation's,
+    # within 1 dB and 5 deg between 1 and 20 rad/s where the coherence is at least 0.8.
+    report = tss_inverse.hq("bo105_nonlinear", speed_mps=speed_mps, sweep=True)
+    sweep = report["sweep"]
+    assert sweep["largest_attitude_excursion_deg"] < 0.5  # small amplitude: the linear regime
+    for axis in ("roll", "pitch", "yaw"):
+        a = sweep[axis]
+        w = np.array(a["omega_rad_s"])
+        coherent = (np.array(a["coherence"]) >= 0.8) & (w >= 1.0) & (w <= 20.0)
+        assert coherent.sum() >= 20, axis  # most of the band is trusted
+        dg = np.abs(np.array(a["sweep_gain_dB"]) - np.array(a["linear_gain_dB"]))[coherent]
+        dp = np.abs(np.array(a["sweep_phase_deg"]) - np.array(a["linear_phase_deg"]))[coherent]
+        assert dg.max() <= 1.0 and dp.max() <= 5.0, (axis, dg.max(), dp.max())
+        assert a["largest_gain_difference_dB"] == pytest.approx(dg.max(), abs=1e-9)

@@ -8,6 +8,7 @@
 #include "tss/core/units.hpp"
 #include "tss/environment/air_field.hpp"
 #include "tss/io/input_error.hpp"
+#include "hq_sweep.hpp"
 #include "tss/models/compiled_models.hpp"  // the trim analysis compiled once
 
 namespace tss::io {
@@ -61,8 +62,11 @@ nlohmann::json criteria_json(const hq::SmallAmplitudeCriteria& c,
 
 JsonReport hq_report(const ModelSource& source, double speed_mps,
                      const hq::SmallAmplitudeOptions& options,
-                     const env::Environment& environment) {
+                     const env::Environment& environment,
+                     const std::optional<hq::SweepOptions>& sweep) {
   if (const char* problem = options.check()) throw std::invalid_argument(problem);
+  if (sweep)
+    if (const char* problem = sweep->check()) throw std::invalid_argument(problem);
   // A linear model's table is chosen at the airspeed: the ground speed less the steady wind.
   const double airspeed = environment.airspeed_mps(core::Vector3<double>(speed_mps, 0.0, 0.0), 0.0);
   const AnyModel any = make_any_model(source, airspeed);
@@ -99,13 +103,21 @@ JsonReport hq_report(const ModelSource& source, double speed_mps,
                {"phi_deg", core::rad_to_deg(a.trim.state(core::kPhi))},
                {"theta_deg", core::rad_to_deg(a.trim.state(core::kTheta))}};
   j.update(criteria_json(hq::small_amplitude_criteria(a.A, a.B, options), options));
+  if (sweep) {
+    try {
+      j["sweep"] = detail::sweep_comparison(any, request, a.A, a.B, *sweep);
+    } catch (const std::exception& failure) {  // a function model's own failure
+      j["sweep"] = {{"message", failure.what()}};
+    }
+  }
   return {j.dump(2), a.trim.status == core::SolverStatus::kConverged};
 }
 
 JsonReport hq_report(const std::string& model_name_or_file, double speed_mps,
                      const hq::SmallAmplitudeOptions& options,
-                     const env::Environment& environment) {
-  return hq_report(load_named_model(model_name_or_file), speed_mps, options, environment);
+                     const env::Environment& environment,
+                     const std::optional<hq::SweepOptions>& sweep) {
+  return hq_report(load_named_model(model_name_or_file), speed_mps, options, environment, sweep);
 }
 
 }  // namespace tss::io
