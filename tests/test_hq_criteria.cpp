@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@
 #include "tss/hq/frequency_sweep.hpp"
 #include "tss/hq/small_amplitude.hpp"
 #include "tss/hq/spectral_estimate.hpp"
+#include "tss/io/hq_levels_file.hpp"
 #include "tss/io/hq_report.hpp"
 #include "tss/io/input_error.hpp"
 #include "tss/io/response_type_file.hpp"
@@ -319,6 +321,90 @@ TEST(HqSpectral, MultiInputEstimateRemovesTheFeedbacksShare) {
     siso_worst_dB = std::max(siso_worst_dB, std::abs(tss::hq::gain_dB(siso.response[i] / h1)));
   }
   EXPECT_GT(siso_worst_dB, 1.0);  // the bias the multi-input estimate removes
+}
+
+// Levels from the shipped boundaries, each case placed by hand on the file's lines (roll,
+// target acquisition: Level 1 right of 2.5 rad/s and below 0.12 s; Level 2 right of 1.25 rad/s;
+// heave: Level 1 T <= 5 s and tau <= 0.2 s, Level 2 tau <= 0.3 s).
+TEST(HqLevels, ShippedBoundariesPlaceValuesWhereTheirLinesSay) {
+  const auto charts = tss::io::load_level_charts(tss_test::data_dir() + "/hq/ads33e_small_amplitude.yaml");
+  const auto find = [&](const std::string& criterion, const std::string& axis,
+                        const std::string& category) -> const tss::hq::LevelChart& {
+    for (const auto& c : charts.charts)
+      if (c.criterion == criterion && c.mte_category == category &&
+          std::find(c.axes.begin(), c.axes.end(), axis) != c.axes.end())
+        return c;
+    throw std::runtime_error("no chart " + criterion + " " + axis + " " + category);
+  };
+  const auto& roll = find("attitude_bandwidth", "roll", "target_acquisition_and_tracking");
+  EXPECT_EQ(roll.mark, "L");
+  const auto level = [](const tss::hq::LevelChart& c, double x, double y) {
+    return tss::hq::predict_level(c, x, y).level.value_or(0);
+  };
+  EXPECT_EQ(level(roll, 3.0, 0.10), 1);
+  EXPECT_EQ(level(roll, 2.5, 0.12), 1);   // on the line: the better side
+  EXPECT_EQ(level(roll, 1.5, 0.10), 2);   // half the bandwidth: a Level worse
+  EXPECT_EQ(level(roll, 3.0, 0.20), 2);   // above the phase-delay cap
+  EXPECT_EQ(level(roll, 1.0, 0.05), 3);
+  const auto& heave = find("heave", "heave", "all");
+  EXPECT_EQ(level(heave, 3.17, 0.10), 1);
+  EXPECT_EQ(level(heave, 7.0, 0.10), 2);  // slower than 5 s
+  EXPECT_EQ(level(heave, 3.0, 0.35), 3);
+  const auto& yaw = find("attitude_bandwidth", "yaw", "target_acquisition_and_tracking");
+  EXPECT_EQ(level(yaw, 4.0, 0.5), 1);
+  EXPECT_FALSE(tss::hq::predict_level(yaw, 2.0, 0.1).level);  // no Level 2/3 line known
+  EXPECT_FALSE(tss::hq::predict_level(roll, std::nullopt, 0.1).level);
+}
+
+TEST(HqLevels, BoundaryFileErrorsAreLocated) {
+  const std::string good_chart =
+      "charts:\n"
+      "  - criterion: heave\n"
+      "    mte_category: all\n"
+      "    better: left_below\n"
+      "    boundaries:\n"
+      "      level_1: [[0, 0.2], [5, 0.2]]\n"
+      "      level_2: null\n"
+      "    mark: M\n"
+      "    source: test\n";
+  EXPECT_EQ(tss::io::parse_level_charts(good_chart, "b.yaml").charts.size(), 1u);
+  const auto error_of = [&](const std::string& from, const std::string& to) {
+    std::string text = good_chart;
+    text.replace(text.find(from), from.size(), to);
+    try {
+      tss::io::parse_level_charts(text, "b.yaml");
+    } catch (const tss::io::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string missing_point = error_of("[[0, 0.2], [5, 0.2]]", "[[0, 0.2]]");
+  EXPECT_NE(missing_point.find("b.yaml:6"), std::string::npos) << missing_point;
+  EXPECT_NE(missing_point.find("at least two"), std::string::npos) << missing_point;
+  EXPECT_NE(error_of("[5, 0.2]", "[5]").find("expected a point [x, y]"), std::string::npos);
+  EXPECT_NE(error_of("[5, 0.2]", "[-1, 0.2]").find("must not decrease"), std::string::npos);
+  EXPECT_NE(error_of("criterion: heave", "criterion: torque").find("charts[0].criterion"),
+            std::string::npos);
+  EXPECT_NE(error_of("    mark: M\n", "").find("mark"), std::string::npos);
+  EXPECT_NE(error_of("better: left_below", "better: up").find("b.yaml:4"), std::string::npos);
+}
+
+// The report's Levels: the nonlinear Bo-105 behind 0.1 s (roll 4.58 rad/s, tau_p 0.068 s) is
+// Level 1 in roll; without a delay no phase delay is defined and no Level is predicted.
+TEST(HqLevels, ReportGivesEachValueItsLevelAndMark) {
+  tss::hq::SmallAmplitudeOptions o;
+  o.equivalent_delay_s = 0.1;
+  const auto j = nlohmann::json::parse(tss::io::hq_report("bo105_nonlinear", 0.0, o).json);
+  ASSERT_EQ(j["levels"]["roll"].size(), 2u);  // tracking and all other MTEs
+  for (const auto& e : j["levels"]["roll"]) {
+    EXPECT_EQ(e["level"], 1);
+    EXPECT_EQ(e["mark"], "L");
+  }
+  EXPECT_EQ(j["levels"]["heave"][0]["level"], 1);  // T 3.2 s, tau 0.1 s
+  const auto bare = nlohmann::json::parse(tss::io::hq_report("bo105_nonlinear", 0.0).json);
+  EXPECT_TRUE(bare["levels"]["roll"][0]["level"].is_null());
+  EXPECT_NE(bare["levels"]["roll"][0]["note"].get<std::string>().find("undefined"),
+            std::string::npos);
 }
 
 // The command: the shipped example's ACAH roll behind its 0.03 s delay against the closed

@@ -5,12 +5,14 @@
   python3 tools/hq_table.py [--models bo105,...] [--speeds-kt 0,60] [--delays 0,0.1]
         [--response-type FILE]
   python3 tools/hq_table.py --sweep [--models ...] [--speeds-kt 0,60] [--sweep-duration S]
+  python3 tools/hq_table.py --levels [--models ...] [--speeds-kt 0] [--delays 0.1]
 
 One table per axis (roll, pitch, yaw): bandwidth (the lesser of gain and phase bandwidth for a
 bare airframe, a rate response), phase bandwidth, omega_180 and phase delay, "-" where the
 criterion is undefined (docs/hq.md says why); then the heave fit and the couplings. With
 --sweep: per model, speed and axis, how far the frequency response identified from simulated
-sweeps of the model is from the linearisation's (`tss_inverse hq --sweep`). Standard library
+sweeps of the model is from the linearisation's (`tss_inverse hq --sweep`). With --levels: the
+predicted Level of each chart of the shipped boundaries file, with its mark. Standard library
 only (tools/_fly.py has the command's path)."""
 import argparse
 import json
@@ -47,7 +49,11 @@ def main():
     p.add_argument("--response-type", default="")
     p.add_argument("--sweep", action="store_true")
     p.add_argument("--sweep-duration", default="120")
+    p.add_argument("--levels", action="store_true")
     a = p.parse_args()
+    if a.levels:
+        levels_table(a)
+        return
     if a.sweep:
         sweep_table(a)
         return
@@ -78,6 +84,26 @@ def main():
         print(f"| {model} | {speed} | {delay} | {T} | {h['tau_hdot_eq_s']:.3f} | "
               f"{cell(c['pitch_due_to_roll'], 2)} | {cell(c['roll_due_to_pitch'], 2)} | "
               f"{cell(c['yaw_rate_per_collective_rad_s_per_control_unit'], 2)} |")
+
+
+def levels_table(a):
+    rows, header = [], None
+    for model in a.models.split(","):
+        for speed in a.speeds_kt.split(","):
+            for delay in a.delays.split(","):
+                levels = hq(model, float(speed), float(delay), a.response_type)["levels"]
+                cells, names = [], []
+                for axis in ("roll", "pitch", "yaw", "heave"):
+                    for e in levels[axis]:
+                        short = {"target_acquisition_and_tracking": "tracking",
+                                 "all_other_mtes": "other", "all": ""}[e["mte_category"]]
+                        names.append(f"{axis} {short} ({e['mark']})".replace(" ()", "").replace("  ", " "))
+                        cells.append("-" if e["level"] is None else str(e["level"]))
+                header = names
+                rows.append(f"| {model} | {speed} | {delay} | " + " | ".join(cells) + " |")
+    print("| model | speed (kt) | delay (s) | " + " | ".join(header) + " |")
+    print("|---|---:|---:|" + "---:|" * len(header))
+    print("\n".join(rows))
 
 
 def sweep_table(a):

@@ -32,6 +32,20 @@ void print_axis(const char* name, const nlohmann::json& a) {
     std::printf("        (%s)\n", a["undefined_because"].get<std::string>().c_str());
 }
 
+void print_levels(const nlohmann::json& l) {
+  std::printf("predicted Levels (%s; boundary confidence H/M/L, not certification data):\n",
+              l["boundaries"].get<std::string>().c_str());
+  for (const char* axis : {"roll", "pitch", "yaw", "heave"}) {
+    for (const auto& e : l[axis]) {
+      const std::string level = e["level"].is_null() ? "none" : std::to_string(e["level"].get<int>());
+      std::printf("  %-5s %-32s Level %s (mark %s)%s%s\n", axis,
+                  e["mte_category"].get<std::string>().c_str(), level.c_str(),
+                  e["mark"].get<std::string>().c_str(), e.contains("note") ? ": " : "",
+                  e.value("note", std::string()).c_str());
+    }
+  }
+}
+
 void print_sweep(const nlohmann::json& s) {
   if (s.contains("message")) {
     std::printf("sweep: %s\n", s["message"].get<std::string>().c_str());
@@ -63,7 +77,7 @@ int hq_command(int argc, char** argv) {
   CLI::App app{"ADS-33's small-amplitude criteria at trim: attitude bandwidth and phase delay, "
                "the heave fit, the couplings",
                "tss_inverse hq"};
-  std::string model, response_type_file, environment_file;
+  std::string model, response_type_file, environment_file, boundaries_file;
   double speed_mps = 0.0, speed_kt = -1.0, delay_s = -1.0, floor_rad_s = -1.0;
   bool json = false, sweep = false;
   double sweep_duration_s = 120.0;
@@ -84,6 +98,8 @@ int hq_command(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--environment", environment_file,
                  "trim in the steady air of this YAML file's environment section");
+  app.add_option("--boundaries", boundaries_file,
+                 "a Level boundaries file (default: the shipped data/hq/ads33e_small_amplitude.yaml)");
   app.add_flag("--sweep", sweep,
                "also identify each axis's response from a simulated frequency sweep of the "
                "model and compare it with the linearisation's");
@@ -113,7 +129,7 @@ int hq_command(int argc, char** argv) {
       sweep_options->duration_s = sweep_duration_s;
     }
     const io::JsonReport report =
-        io::hq_report(model, speed_mps, options, environment, sweep_options);
+        io::hq_report(model, speed_mps, options, environment, sweep_options, boundaries_file);
     if (json) {
       std::printf("%s\n", report.json.c_str());
       return report.converged ? kOk : kInverseFailed;
@@ -144,6 +160,7 @@ int hq_command(int argc, char** argv) {
                 value_text(c["yaw_rate_per_collective_rad_s_per_control_unit"], "%.3f (rad/s) per control unit").c_str());
     if (c.contains("note")) std::printf("  (%s)\n", c["note"].get<std::string>().c_str());
     if (h.contains("note")) std::printf("  (heave: %s)\n", h["note"].get<std::string>().c_str());
+    print_levels(j["levels"]);
     if (j.contains("sweep")) print_sweep(j["sweep"]);
     return report.converged ? kOk : kInverseFailed;
   } catch (const std::exception& e) {  // io::InputError included: its what() is FILE:LINE: ...

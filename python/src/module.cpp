@@ -198,11 +198,11 @@ std::pair<std::string, bool> hq_json(const std::string& model, double speed_mps,
                                      const std::string& response_type_yaml,
                                      double equivalent_delay_s, double search_floor_rad_s,
                                      const std::string& environment_yaml,
-                                     double sweep_duration_s) {
+                                     double sweep_duration_s, const std::string& boundaries) {
   return input_errors_as_value_errors([&] {
     const auto report = tss::io::hq_report(
         model, speed_mps, hq_options(response_type_yaml, equivalent_delay_s, search_floor_rad_s),
-        environment_of(environment_yaml), sweep_of(sweep_duration_s));
+        environment_of(environment_yaml), sweep_of(sweep_duration_s), boundaries);
     return std::pair{report.json, report.converged};
   });
 }
@@ -212,12 +212,13 @@ std::pair<std::string, bool> hq_json_with_model(const nb::object& model, double 
                                                 double equivalent_delay_s,
                                                 double search_floor_rad_s,
                                                 const std::string& environment_yaml,
-                                                double sweep_duration_s) {
+                                                double sweep_duration_s,
+                                                const std::string& boundaries) {
   return with_python_model(model, [&](const tss::io::ModelSource& source) {
     return input_errors_as_value_errors([&] {
       const auto report = tss::io::hq_report(
           source, speed_mps, hq_options(response_type_yaml, equivalent_delay_s, search_floor_rad_s),
-          environment_of(environment_yaml), sweep_of(sweep_duration_s));
+          environment_of(environment_yaml), sweep_of(sweep_duration_s), boundaries);
       return std::pair{report.json, report.converged};
     });
   });
@@ -380,12 +381,12 @@ NB_MODULE(_core, m) {
   m.def("hq_json", &hq_json, nb::arg("model"), nb::arg("speed_mps"),
         nb::arg("response_type_yaml"), nb::arg("equivalent_delay_s"),
         nb::arg("search_floor_rad_s"), nb::arg("environment_yaml"), nb::arg("sweep_duration_s"),
-        nb::call_guard<nb::gil_scoped_release>(),
+        nb::arg("boundaries"), nb::call_guard<nb::gil_scoped_release>(),
         "The small-amplitude criteria as `tss_inverse hq --json` prints them, and convergence");
   m.def("hq_json_with_model", &hq_json_with_model, nb::arg("model"), nb::arg("speed_mps"),
         nb::arg("response_type_yaml"), nb::arg("equivalent_delay_s"),
         nb::arg("search_floor_rad_s"), nb::arg("environment_yaml"), nb::arg("sweep_duration_s"),
-        "hq_json() of a Python model.");
+        nb::arg("boundaries"), "hq_json() of a Python model.");
   m.def("python_derivative_seconds", &python_derivative_seconds, nb::arg("model"), nb::arg("x"),
         nb::arg("u"), nb::arg("calls"),
         "Seconds for `calls` derivatives of a Python model through the library's call path.");

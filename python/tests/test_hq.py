@@ -119,3 +119,22 @@ def test_the_sweep_of_the_nonlinear_bo105_agrees_with_its_linearisation(speed_mp
         dp = np.abs(np.array(a["sweep_phase_deg"]) - np.array(a["linear_phase_deg"]))[coherent]
         assert dg.max() <= 1.0 and dp.max() <= 5.0, (axis, dg.max(), dp.max())
         assert a["largest_gain_difference_dB"] == pytest.approx(dg.max(), abs=1e-9)
+
+
+def test_levels_come_with_their_marks_and_a_users_file_is_read(tmp_path):
+    report = tss_inverse.hq("bo105_nonlinear", equivalent_delay_s=0.1)
+    levels = report["levels"]
+    assert levels["boundaries"].startswith("data/hq/ads33e_small_amplitude.yaml")
+    assert [e["level"] for e in levels["roll"]] == [1, 1] and levels["roll"][0]["mark"] == "L"
+    # A user's chart whose Level 1 needs 5 rad/s: the same roll bandwidth (4.58) is Level 2.
+    f = tmp_path / "strict.yaml"
+    f.write_text("charts:\n"
+                 "  - {criterion: attitude_bandwidth, axes: [roll], mte_category: all_other_mtes,\n"
+                 "     better: right_below, mark: L, source: a test,\n"
+                 "     boundaries: {level_1: [[5.0, 0.0], [.inf, 0.2]], level_2: [[1.0, 0.0], [1.0, .inf]]}}\n")
+    strict = tss_inverse.hq("bo105_nonlinear", equivalent_delay_s=0.1, boundaries=f)["levels"]
+    assert [e["level"] for e in strict["roll"]] == [2] and strict["pitch"] == []
+    f.write_text("charts:\n  - {criterion: heave, mte_category: all, better: left_below, mark: M,\n"
+                 "     source: s, boundaries: {level_1: [[0, 0.2]], level_2: null}}\n")
+    with pytest.raises(ValueError, match=r"strict\.yaml:3: .*level_1: expected a list of at least two"):
+        tss_inverse.hq("bo105", boundaries=f)

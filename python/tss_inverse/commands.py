@@ -123,7 +123,7 @@ def _optional_non_negative(name: str, value: Optional[float]) -> float:
 def hq(model: Any = "bo105", speed_mps: float = 0.0, response_type: Any = None,
        equivalent_delay_s: Optional[float] = None, search_floor_rad_s: Optional[float] = None,
        environment: Optional[dict[str, Any]] = None, sweep: bool = False,
-       sweep_duration_s: float = 120.0) -> dict[str, Any]:
+       sweep_duration_s: float = 120.0, boundaries: Any = None) -> dict[str, Any]:
     """`tss_inverse hq --json`: ADS-33's small-amplitude criteria at a trimmed flight condition
     (level flight at speed_mps; hover by default) of a built-in model, a model file or a Python
     model: per axis the attitude bandwidths, omega_180 and phase delay, the heave fit, the
@@ -133,7 +133,9 @@ def hq(model: Any = "bo105", speed_mps: float = 0.0, response_type: Any = None,
     search_floor_rad_s: the lowest frequency searched for phase crossings (default 0.01).
     sweep: also identify each axis's response from simulated frequency sweeps of the model
     (one of sweep_duration_s per control) and compare it with the linearisation's (the
-    report's "sweep" entry)."""
+    report's "sweep" entry). boundaries: a Level boundaries file (default: the shipped
+    data/hq/ads33e_small_amplitude.yaml, whose lines carry confidence marks; the report's
+    "levels")."""
     speed = _speed(speed_mps, 0.0)
     delay = _optional_non_negative("equivalent_delay_s", equivalent_delay_s)
     floor = _optional_non_negative("search_floor_rad_s", search_floor_rad_s)
@@ -145,10 +147,11 @@ def hq(model: Any = "bo105", speed_mps: float = 0.0, response_type: Any = None,
         raise ValueError(f"error: sweep_duration_s: expected a positive duration, got "
                          f"{sweep_duration_s}")
     sweep_s = duration if sweep else -1.0
+    bounds = "" if boundaries is None else os.fspath(boundaries)
     if not _is_named(model):
         adapter = adapter_of(model)
         return _checked(f"hq {adapter.name}", _core.hq_json_with_model(
-            adapter, speed, rt, delay, floor, _environment_yaml(environment), sweep_s))
+            adapter, speed, rt, delay, floor, _environment_yaml(environment), sweep_s, bounds))
     model = os.fspath(model)
     return _checked(f"hq {model}", _core.hq_json(model, speed, rt, delay, floor,
-                                                 _environment_yaml(environment), sweep_s))
+                                                 _environment_yaml(environment), sweep_s, bounds))

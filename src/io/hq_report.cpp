@@ -7,6 +7,7 @@
 #include "tss/analysis/linear_analysis.hpp"
 #include "tss/core/units.hpp"
 #include "tss/environment/air_field.hpp"
+#include "tss/io/hq_levels_file.hpp"
 #include "tss/io/input_error.hpp"
 #include "hq_sweep.hpp"
 #include "tss/models/compiled_models.hpp"  // the trim analysis compiled once
@@ -58,15 +59,62 @@ nlohmann::json criteria_json(const hq::SmallAmplitudeCriteria& c,
   return j;
 }
 
+// Each chart's Level for the values it judges: per axis (and heave) a list over the charts.
+nlohmann::json levels_json(const hq::SmallAmplitudeCriteria& c, const LevelCharts& charts,
+                           double search_floor_rad_s) {
+  nlohmann::json j;
+  j["standard"] = charts.standard;
+  j["boundaries"] = charts.path;
+  j["note"] = "predicted from boundary lines as data, each with its confidence mark: not "
+              "certification data (docs/hq.md)";
+  for (const char* key : {"roll", "pitch", "yaw", "heave"}) j[key] = nlohmann::json::array();
+  for (const hq::LevelChart& chart : charts.charts) {
+    for (const std::string& axis : chart.axes) {
+      std::optional<double> x, y;
+      std::string bound_note;
+      if (chart.criterion == "heave") {
+        x = c.heave.time_constant_s;
+        y = c.heave.delay_s;
+      } else {
+        const hq::AxisCriteria& a = axis == "roll" ? c.roll : axis == "pitch" ? c.pitch : c.yaw;
+        x = a.bandwidth.omega_bw_rad_s;
+        y = a.bandwidth.phase_delay_s;
+        if (!x && a.bandwidth.phase_bandwidth_below_floor) {  // below the floor: at most it
+          x = search_floor_rad_s;
+          bound_note = "omega_bw below the search floor, placed at the floor (an upper bound)";
+        }
+      }
+      const hq::PredictedLevel level = hq::predict_level(chart, x, y);
+      nlohmann::json e = {{"criterion", chart.criterion},
+                          {"mte_category", chart.mte_category},
+                          {"level", level.level ? nlohmann::json(*level.level) : nlohmann::json(nullptr)},
+                          {"mark", chart.mark},
+                          {"source", chart.source}};
+      const std::string note = level.note.empty() ? bound_note
+                               : bound_note.empty() ? level.note
+                                                    : bound_note + "; " + level.note;
+      if (!note.empty()) e["note"] = note;
+      j[axis].push_back(e);
+    }
+  }
+  return j;
+}
+
 }  // namespace
 
 JsonReport hq_report(const ModelSource& source, double speed_mps,
                      const hq::SmallAmplitudeOptions& options,
                      const env::Environment& environment,
-                     const std::optional<hq::SweepOptions>& sweep) {
+                     const std::optional<hq::SweepOptions>& sweep,
+                     const std::string& boundaries_file) {
   if (const char* problem = options.check()) throw std::invalid_argument(problem);
   if (sweep)
     if (const char* problem = sweep->check()) throw std::invalid_argument(problem);
+  // Read first: a bad boundaries file is an input error before any work.
+  LevelCharts charts = load_level_charts(
+      boundaries_file.empty() ? default_level_charts_path() : boundaries_file);
+  // The shipped file by its name in the repository, not this machine's path to it.
+  if (boundaries_file.empty()) charts.path = "data/hq/ads33e_small_amplitude.yaml (shipped)";
   // A linear model's table is chosen at the airspeed: the ground speed less the steady wind.
   const double airspeed = environment.airspeed_mps(core::Vector3<double>(speed_mps, 0.0, 0.0), 0.0);
   const AnyModel any = make_any_model(source, airspeed);
@@ -102,7 +150,9 @@ JsonReport hq_report(const ModelSource& source, double speed_mps,
                {"residual", a.trim.residual_norm},
                {"phi_deg", core::rad_to_deg(a.trim.state(core::kPhi))},
                {"theta_deg", core::rad_to_deg(a.trim.state(core::kTheta))}};
-  j.update(criteria_json(hq::small_amplitude_criteria(a.A, a.B, options), options));
+  const hq::SmallAmplitudeCriteria criteria = hq::small_amplitude_criteria(a.A, a.B, options);
+  j.update(criteria_json(criteria, options));
+  j["levels"] = levels_json(criteria, charts, options.bandwidth.search_floor_rad_s);
   if (sweep) {
     try {
       j["sweep"] = detail::sweep_comparison(any, request, a.A, a.B, *sweep);
@@ -116,8 +166,10 @@ JsonReport hq_report(const ModelSource& source, double speed_mps,
 JsonReport hq_report(const std::string& model_name_or_file, double speed_mps,
                      const hq::SmallAmplitudeOptions& options,
                      const env::Environment& environment,
-                     const std::optional<hq::SweepOptions>& sweep) {
-  return hq_report(load_named_model(model_name_or_file), speed_mps, options, environment, sweep);
+                     const std::optional<hq::SweepOptions>& sweep,
+                     const std::string& boundaries_file) {
+  return hq_report(load_named_model(model_name_or_file), speed_mps, options, environment, sweep,
+                   boundaries_file);
 }
 
 }  // namespace tss::io

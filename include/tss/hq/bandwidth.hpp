@@ -14,6 +14,7 @@
 // oscillation) swing the phase, do not. The phase is unwrapped continuously and pinned by a
 // PhaseAnchor (frequency_response.hpp). What has no crossing between the search floor and
 // ceiling is undefined (std::nullopt), with the reason in `undefined_because`.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -50,6 +51,9 @@ struct Bandwidth {
   std::optional<double> omega_180_rad_s;
   std::optional<double> phase_delay_s;
   std::optional<double> gain_at_omega_180_dB;
+  // The phase is below -135 deg over the whole band searched: the phase bandwidth lies below
+  // the search floor (an upper bound on it, which can still place it on a chart).
+  bool phase_bandwidth_below_floor = false;
   std::string undefined_because;  // empty when every value is defined
 };
 
@@ -130,7 +134,11 @@ inline Bandwidth bandwidth(const Response& h, const BandwidthOptions& options = 
     r.undefined_because += (r.undefined_because.empty() ? "" : "; ") + why;
   };
   r.omega_bw_phase_rad_s = detail::highest_phase_crossing(h, d, -135.0);
-  if (!r.omega_bw_phase_rad_s) because(detail::no_crossing_reason(d, -135.0));
+  if (!r.omega_bw_phase_rad_s) {
+    because(detail::no_crossing_reason(d, -135.0));
+    r.phase_bandwidth_below_floor =
+        *std::max_element(d.phase_deg.begin(), d.phase_deg.end()) <= -135.0;
+  }
   r.omega_180_rad_s = detail::highest_phase_crossing(h, d, -180.0);
   if (r.omega_180_rad_s) {
     const double w180 = *r.omega_180_rad_s;

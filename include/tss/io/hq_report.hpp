@@ -19,14 +19,18 @@ namespace tss::io {
 // "aborted" and a message. Options that fail their check are an std::invalid_argument.
 // With a sweep, the report gains `sweep`: per axis the frequency response identified from a
 // simulated sweep of the model beside the linearisation's (the second route, docs/hq.md).
+// `levels`: each value's predicted Level from the boundaries file (empty: the shipped one,
+// hq_levels_file.hpp), with the boundary's confidence mark.
 JsonReport hq_report(const ModelSource& source, double speed_mps,
                      const hq::SmallAmplitudeOptions& options = {},
                      const env::Environment& environment = {},
-                     const std::optional<hq::SweepOptions>& sweep = std::nullopt);
+                     const std::optional<hq::SweepOptions>& sweep = std::nullopt,
+                     const std::string& boundaries_file = "");
 // The same of a built-in name or a model file.
 JsonReport hq_report(const std::string& model_name_or_file, double speed_mps,
                      const hq::SmallAmplitudeOptions& options = {},
                      const env::Environment& environment = {},
-                     const std::optional<hq::SweepOptions>& sweep = std::nullopt);
+                     const std::optional<hq::SweepOptions>& sweep = std::nullopt,
+                     const std::string& boundaries_file = "");
 
 }  // namespace tss::io
