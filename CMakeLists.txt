@@ -83,6 +83,8 @@ add_library(tss_inverse_core
   src/analysis/transmission_zeros.cpp
   src/hq/small_amplitude.cpp
   src/hq/spectral_estimate.cpp
+  src/hq/frequency_response.cpp
+  src/hq/stabilizer.cpp
   src/sim/cvode_integrator.cpp)
 add_library(tss_inverse::core ALIAS tss_inverse_core)
 target_include_directories(tss_inverse_core PUBLIC

@@ -43,20 +43,15 @@ struct LagRollAxis {
     const double w2 = 2.0 * omega_180();
     return -(phase_deg(w2) + 180.0) / (kDeg * w2);
   }
-  // |H(w)| = 2 |H(w_180)| (6.02 dB; +6 dB exactly: 10^(6/20)): w^2 (w^2 + a^2) (tau^2 w^2 + 1)
-  // = D, a cubic in u = w^2 solved by the companion matrix's eigenvalues.
+  // |H(w)| 6 dB above |H(w_180)|: w^2 (w^2 + a^2) (tau^2 w^2 + 1) = D with D = that product at
+  // w_180 over 10^0.6, a cubic in u = w^2 increasing for u > 0, solved by bisection on (0, w_180^2).
   double omega_gain() const {
     const double w = omega_180();
-    const double D = w * w * (w * w + a * a) * (tau * tau * w * w + 1.0) / std::pow(10.0, 0.6);
-    // tau^2 u^3 + (1 + a^2 tau^2) u^2 + a^2 u - D = 0
-    const double c2 = (1.0 + a * a * tau * tau) / (tau * tau), c1 = a * a / (tau * tau),
-                 c0 = -D / (tau * tau);
-    Eigen::Matrix3d companion;
-    companion << -c2, -c1, -c0, 1, 0, 0, 0, 1, 0;
-    const Eigen::Vector3cd u = companion.eigenvalues();
-    for (int i = 0; i < 3; ++i)
-      if (std::abs(u(i).imag()) < 1e-9 && u(i).real() > 0.0) return std::sqrt(u(i).real());
-    return NAN;
+    const auto p = [&](double u) { return u * (u + a * a) * (tau * tau * u + 1.0); };
+    const double D = p(w * w) / std::pow(10.0, 0.6);
+    double lo = 0.0, hi = w * w;
+    for (int i = 0; i < 200; ++i) (p(0.5 * (lo + hi)) < D ? lo : hi) = 0.5 * (lo + hi);
+    return std::sqrt(0.5 * (lo + hi));
   }
 };
 

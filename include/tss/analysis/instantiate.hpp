@@ -1,8 +1,9 @@
 #pragma once
 // The macro that compiles (or declares compiled, with `extern`) trim, linearisation, the trim
-// analysis and the constant-control simulation for one model type; used beside each model as
+// analysis, the constant-control simulation and the plain derivative call for one model type; used beside each model as
 // TSS_SOLVERS_FOR_MODEL is (include/tss/models/*/compiled.hpp). Nothing here names a model.
 #include "tss/analysis/linear_analysis.hpp"
+#include "tss/model/derivative_at.hpp"
 #include "tss/model/linearize.hpp"
 #include "tss/model/trim.hpp"
 #include "tss/sim/forward_simulation.hpp"
@@ -21,4 +22,7 @@
       const MODEL&, const tss::model::TrimRequest&, tss::core::ExtraCondition);                  \
   EXTERN template tss::sim::Trajectory tss::sim::simulate(                                       \
       const MODEL&, const tss::model::StateOf<MODEL>&, const tss::sim::ConstantControl&, double, \
-      double, const tss::sim::SimulationOptions&);
+      double, const tss::sim::SimulationOptions&);                                               \
+  EXTERN template tss::model::StateOf<MODEL> tss::model::derivative_at(                          \
+      const MODEL&, const tss::model::StateOf<MODEL>&, const tss::core::Control&,                \
+      const tss::env::LocalAir*);

@@ -20,53 +20,35 @@ using Response = std::function<Complex(double omega_rad_s)>;
 inline double gain_dB(Complex h) { return 20.0 * std::log10(std::abs(h)); }
 inline double phase_deg(Complex h) { return std::arg(h) * 180.0 / std::numbers::pi; }
 
-// c (j omega I - A)^-1 b: the output's response to the input at omega.
+// c (j omega I - A)^-1 b: the output's response to the input at omega. Compiled once
+// (src/hq/frequency_response.cpp): its complex LU and eigenvalues are the heavy part.
 class StateSpaceResponse {
  public:
   StateSpaceResponse(Eigen::MatrixXd A, Eigen::VectorXd b, Eigen::RowVectorXd c)
       : A_(std::move(A)), b_(std::move(b)), c_(std::move(c)) {}
 
-  Complex operator()(double omega_rad_s) const {
-    Eigen::MatrixXcd M = -A_.cast<Complex>();
-    M.diagonal().array() += Complex(0.0, omega_rad_s);
-    const Eigen::VectorXcd x = M.partialPivLu().solve(b_.cast<Complex>());
-    return (c_.cast<Complex>() * x)(0);
-  }
+  Complex operator()(double omega_rad_s) const;
 
   // The sign of the first nonzero Markov parameter c A^k b (k < n): the direction the output
   // starts to move in after a step of the input. A control whose positive sense moves the
   // attitude negatively is read with its sign reversed, as the pilot's inceptor would be.
-  double initial_sign() const { return first_markov_parameter().value > 0.0 ? 1.0 : -1.0; }
+  double initial_sign() const;
 
   // k + 1 for that first nonzero c A^k b: at high frequency H ~ (c A^k b) / (j omega)^(k+1), so
   // the phase tends to -90 (k + 1) deg (sign-corrected). 0 for an output the input cannot move.
-  int relative_degree() const { return first_markov_parameter().index + 1; }
+  int relative_degree() const;
 
   // Where the phase is anchored (PhaseAnchor): ten times the fastest pole, at least 100 rad/s,
   // where each pole and zero is within about 6 deg of its asymptote.
-  double asymptote_frequency_rad_s() const {
-    const double fastest = A_.rows() ? A_.eigenvalues().cwiseAbs().maxCoeff() : 0.0;
-    return std::max(100.0, 10.0 * fastest);
-  }
+  double asymptote_frequency_rad_s() const;
 
  private:
   struct Markov {
     int index = -1;
     double value = 0.0;
   };
-  Markov first_markov_parameter() const {
-    Eigen::VectorXd v = b_;
-    const double scale = c_.norm() * b_.norm();
-    const double a_norm = std::max(1.0, A_.norm());
-    for (Eigen::Index k = 0; k < A_.rows(); ++k) {
-      const double m = c_.dot(v);
-      if (std::abs(m) > 1e-9 * scale * std::pow(a_norm, double(k))) return {int(k), m};
-      v = A_ * v;
-    }
-    return {};
-  }
+  Markov first_markov_parameter() const;
 
- private:
   Eigen::MatrixXd A_;
   Eigen::VectorXd b_;
   Eigen::RowVectorXd c_;

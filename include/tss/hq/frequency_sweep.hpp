@@ -18,7 +18,7 @@
 #include "tss/core/state.hpp"
 #include "tss/hq/spectral_estimate.hpp"
 #include "tss/hq/stabilizer.hpp"
-#include "tss/model/environment_support.hpp"
+#include "tss/model/derivative_at.hpp"
 #include "tss/model/model_concept.hpp"
 
 namespace tss::hq {
@@ -88,8 +88,7 @@ SweepRecord simulate_sweep(const Model& model, const model::StateOf<Model>& x0,
     return u;
   };
   const auto f = [&](double t, const State& x) -> State {
-    const core::Control u = closed_loop_control(t, x);
-    return air ? State(model::derivative_in_air(model, x, u, *air)) : State(model.derivative(x, u));
+    return model::derivative_at(model, x, closed_loop_control(t, x), air);  // compiled per model
   };
   SweepRecord r;
   r.sample_interval_s = o.step_s * o.steps_per_sample;
