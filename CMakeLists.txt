@@ -85,7 +85,8 @@ add_library(tss_inverse_core
   src/hq/spectral_estimate.cpp
   src/hq/frequency_response.cpp
   src/hq/stabilizer.cpp
-  src/sim/cvode_integrator.cpp)
+  src/sim/cvode_integrator.cpp
+  src/sim/tracking_feedback.cpp)
 add_library(tss_inverse::core ALIAS tss_inverse_core)
 target_include_directories(tss_inverse_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

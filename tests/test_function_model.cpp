@@ -58,7 +58,44 @@ model::FunctionModel<12> failing_after(std::uint64_t calls, Failure how) {
       [m](double speed_mps) { return m.initial_trim_guess(speed_mps); });
 }
 
+// The 12-state Bo-105 with a vertical acceleration that grows with height, as a model reading
+// its own altitude (JSBSim's) would have: -k R_D more upward acceleration, k = 0.01 1/s^2 (1 m/s^2
+// at the hurdle-hop's 100 m).
+model::FunctionModel<12> altitude_dependent_bo105() {
+  const auto m = bo105();
+  return model::FunctionModel<12>(
+      "altitude-dependent", m.limits(),
+      [m](const auto& x, const auto& u) {
+        auto x_dot = m.derivative(x, u);
+        x_dot(core::kVD) += 0.01 * x(core::kRD);
+        return x_dot;
+      },
+      [m](double speed_mps) { return m.initial_trim_guess(speed_mps); });
+}
+
 }  // namespace
+
+TEST(FunctionModel, TheInitialTrimIsAnEquilibriumWhereThePathStarts) {
+  // The hurdle-hop starts 100 m above the origin: trimmed at the origin and moved there, this
+  // model's start accelerates at 1 m/s^2 (as JSBSim's AH-1S did, w-dot 0.31 ft/s^2).
+  const auto m = altitude_dependent_bo105();
+  const auto trim = inverse::initial_trim(m, hop(), kZeroSideslip);
+  ASSERT_EQ(trim.status, core::SolverStatus::kConverged) << trim.message;
+  EXPECT_NEAR(trim.state(core::kRD), -100.0, 1e-12);
+  const auto x_dot = m.derivative(trim.state, trim.control);
+  EXPECT_LT(core::velocity_I(x_dot).cwiseAbs().maxCoeff(), 1e-9) << x_dot.transpose();
+  EXPECT_LT(core::rates_B(x_dot).cwiseAbs().maxCoeff(), 1e-9) << x_dot.transpose();
+  // The collective differs from the origin's trim: the test sees the altitude.
+  const auto at_origin = model::trim(m, {.speed_mps = 30.0});
+  EXPECT_GT(std::abs(trim.control(core::kDeltaC) - at_origin.control(core::kDeltaC)), 1e-3);
+  // The old start, the origin's trim moved up, accelerates at 1 m/s^2.
+  auto moved = at_origin.state;
+  core::position_I(moved) = core::position_I(trim.state);
+  EXPECT_NEAR(m.derivative(moved, at_origin.control)(core::kVD), -1.0, 1e-6);
+  // The solve starts from that equilibrium.
+  const auto solved = inverse::solve(m, hop(), kZeroSideslip, {});
+  EXPECT_LT((solved.initial_trim.state - trim.state).cwiseAbs().maxCoeff(), 1e-12);
+}
 
 TEST(FunctionModel, FliesAsTheTypeItWraps) {
   // Through the 16-state compiled solvers (the example's actuators are the model's own states).

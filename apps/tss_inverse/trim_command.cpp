@@ -35,9 +35,14 @@ int report_and_fly(const Model& m, const io::JsonReport& report, const TrimSetti
               a["theta"].get<double>(), a["psi"].get<double>());
   for (int i = 0; i < core::kControlSize; ++i) {
     const auto& c = j["controls"][std::string(core::kControlNames[i])];
-    std::printf("  %-8s %8.4f rad (%7.3f deg, %+.3f of range)\n",
-                std::string(core::kControlNames[i]).c_str(), c["rad"].get<double>(),
-                c["deg"].get<double>(), c["fraction"].get<double>());
+    const std::string name(core::kControlNames[i]);
+    if (c.contains("deg")) {
+      std::printf("  %-8s %8.4f rad (%7.3f deg, %+.3f of range)\n", name.c_str(),
+                  c["rad"].get<double>(), c["deg"].get<double>(), c["fraction"].get<double>());
+    } else {  // a simulator's normalised input: no angle to print
+      std::printf("  %-8s %8.4f %s (%+.3f of range)\n", name.c_str(), c["value"].get<double>(),
+                  c["unit"].get<std::string>().c_str(), c["fraction"].get<double>());
+    }
   }
   if (j.contains("rotor")) {
     const auto& r = j["rotor"];

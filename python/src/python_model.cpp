@@ -103,6 +103,9 @@ model::FunctionModel<N> make_model(const nb::object& adapter) {
     limits.max(i) = high.at(k);
     limits.rate_per_s(i) = rate.at(k);
   }
+  // The adapter checked it is "rad" or "normalised".
+  if (nb::cast<std::string>(adapter.attr("control_unit")) == "normalised")
+    limits.unit = model::ControlUnit::kNormalised;
   auto derivative = std::make_shared<SharedCallable>(adapter.attr("derivative"));
   const std::string what = "model " + name + ": derivative(x, u)";
   auto derivative_function = [derivative, what](const core::StateVector<double, N>& x,

@@ -155,12 +155,36 @@ def test_a_python_models_own_states_follow_the_rigid_body(bo105, flown):
     (lambda m: m.control_limits.update(delta_C=(1, 0)), "model.control_limits.delta_C: expected finite min < max"),
     (lambda m: m.control_rate_limits.update(delta_A=0), "model.control_rate_limits.delta_A: expected a positive rate"),
     (lambda m: setattr(m, "derivative", None), "model.derivative: missing"),
+    (lambda m: setattr(m, "control_unit", "deg"), "model.control_unit: expected one of rad, normalised"),
 ])
 def test_a_model_that_breaks_the_protocol_is_a_value_error_naming_the_attribute(change, field):
     model = LinearBo105(TRIM_SPEED, MODEL_FILE)
     change(model)
     with pytest.raises(ValueError, match=field.replace(".", r"\.")):
         tss_inverse.solve(HOP, model=model)
+
+
+def test_a_model_says_the_unit_of_its_controls():
+    # Angles (the default): rad and deg; a simulator's normalised inputs: the value alone, and
+    # the run's report says which the CSV's control columns are.
+    angles = LinearBo105(TRIM_SPEED, MODEL_FILE)
+    trim = tss_inverse.trim(angles, speed_mps=TRIM_SPEED)
+    assert trim["control_unit"] == "rad"
+    collective = trim["controls"]["delta_C"]
+    assert collective["value"] == collective["rad"] == pytest.approx(math.radians(collective["deg"]))
+    normalised = LinearBo105(TRIM_SPEED, MODEL_FILE)
+    normalised.control_unit = "normalised"
+    trim = tss_inverse.trim(normalised, speed_mps=TRIM_SPEED)
+    assert trim["control_unit"] == "normalised"
+    assert trim["controls"]["delta_C"]["unit"] == "normalised"
+    assert "rad" not in trim["controls"]["delta_C"] and "deg" not in trim["controls"]["delta_C"]
+    assert trim["controls"]["delta_C"]["value"] == pytest.approx(collective["value"], abs=1e-12)
+    run = tss_inverse.solve(HOP, model=normalised)
+    assert run.report["control_unit"] == "normalised"
+    # A rate in deg/s means nothing for normalised inputs: refused, located.
+    with pytest.raises(ValueError, match=r"model\.control_rate_limits_deg_s: the model's controls "
+                                         r"are normalised inputs"):
+        tss_inverse.solve(HOP, {"model.control_rate_limits_deg_s.theta_0": 10}, model=normalised)
 
 
 def delattr_class(model, name):

@@ -15,6 +15,9 @@ and optionally
     name                  str (default: the class's name): the report's and the CSV's model
     control_rate_limits   {control name: largest |du/dt| per second} (default: none); a
                           maneuver's model.control_rate_limits_deg_s overrides them
+    control_unit          "rad" (default: the controls are blade-pitch angles) or
+                          "normalised" (a simulator's pilot inputs, no angle behind them):
+                          how trim() and the reports label the controls
     initial_trim_guess(speed_mps)
                           {"phi_rad": ..., "theta_rad": ..., "controls": [4 floats],
                            "internal": [state_size - 12 floats]}: where trim starts (default:
@@ -35,6 +38,7 @@ from typing import Any, Callable, Mapping, Optional
 from . import _core
 
 CONTROL_NAMES: tuple[str, ...] = _core.CONTROL_NAMES
+CONTROL_UNITS: tuple[str, ...] = ("rad", "normalised")
 RIGID_BODY_STATES = 12
 LARGEST_STATE_SIZE = 16  # the sizes the library is compiled for (tss/models/function)
 
@@ -67,7 +71,8 @@ def _per_control(field: str, table: Any, required: bool) -> dict[str, Any]:
 
 class ModelAdapter:
     """A user's model, its protocol checked: what the compiled core reads (name, state_size,
-    the limits as lists in CONTROL_NAMES order, derivative, initial_trim_guess or None)."""
+    the limits as lists in CONTROL_NAMES order, control_unit, derivative, initial_trim_guess or
+    None)."""
 
     def __init__(self, model: Any):
         self.model = model
@@ -107,6 +112,11 @@ class ModelAdapter:
             if not rate > 0.0:
                 _fail(f"control_rate_limits.{control}", f"expected a positive rate, got {rate}")
             self.control_rate_per_s.append(rate)
+
+        self.control_unit = getattr(model, "control_unit", "rad")
+        if self.control_unit not in CONTROL_UNITS:
+            _fail("control_unit", f"expected one of {', '.join(CONTROL_UNITS)}, "
+                                  f"got {self.control_unit!r}")
 
         guess = getattr(model, "initial_trim_guess", None)
         if guess is not None and not callable(guess):

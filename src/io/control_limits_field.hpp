@@ -40,6 +40,9 @@ inline void control_rate_limits(const detail::FieldReader& r, const YAML::Node& 
                                 model::ControlLimits& limits, const std::string& prefix = "") {
   const std::string field = prefix + "control_rate_limits_deg_s";
   if (!node.IsMap()) r.fail(node, field + ": expected a mapping");
+  if (limits.unit != model::ControlUnit::kRadian)  // deg/s of a simulator's pilot inputs
+    r.fail(node, field + ": the model's controls are " + model::to_string(limits.unit) +
+                     " inputs, not angles: no rate in deg/s applies to them");
   r.reject_unknown_keys(node, {"theta_0", "theta_1s", "theta_1c", "theta_0tr"}, field);
   for (int role = 0; role < core::kControlSize; ++role) {
     const char* name = kNativeControlNameOfRole[role];

@@ -67,16 +67,17 @@ nlohmann::json environment_object(const env::Environment& e,
   return j;
 }
 
-// The unit of a saturation interval's max_excess.
-const char* excess_unit(inverse::LimitKind kind) {
+// The unit of a saturation interval's max_excess, in the model's control unit.
+std::string excess_unit(inverse::LimitKind kind, model::ControlUnit unit) {
+  const std::string u = model::to_string(unit);
   switch (kind) {
     case inverse::LimitKind::kPosition:
-      return "native unit (rad)";
+      return "native unit (" + u + ")";
     case inverse::LimitKind::kRate:
-      return "native unit per s (rad/s)";
+      return "native unit per s (" + u + "/s)";
     case inverse::LimitKind::kPower:
     case inverse::LimitKind::kTorque:  // the collective past the limit's ceiling
-      return "native unit (rad) of the collective";
+      return "native unit (" + u + ") of the collective";
   }
   return "";
 }
@@ -236,6 +237,7 @@ std::string report_json(const RunDescription& run) {
   j["scheme"] = inverse::scheme_name(r);
   j["maneuver"] = run.maneuver->name;
   j["model"] = run.model_name;
+  j["control_unit"] = model::to_string(run.limits->unit);  // of the CSV's delta_* columns
   j["cpu_seconds"] = run.cpu_seconds_total;
   j["cpu_seconds_slow"] = s.slow.cpu_seconds;
   j["cpu_seconds_fast"] = s.fast.cpu_seconds;
@@ -261,7 +263,7 @@ std::string report_json(const RunDescription& run) {
                          {"start_s", sat.start_s},
                          {"end_s", sat.end_s},
                          {"max_excess", number_or_null(sat.max_excess)},
-                         {"max_excess_unit", excess_unit(sat.kind)},
+                         {"max_excess_unit", excess_unit(sat.kind, run.limits->unit)},
                          {"max_position_error_during_m", sat.max_error_during_m},
                          {"max_position_error_after_m", sat.max_error_after_m}});
   }

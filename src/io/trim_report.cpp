@@ -78,11 +78,18 @@ JsonReport trim_json(const Model& m, double speed_mps, const env::Environment& e
   j["attitude_deg"] = {{"phi", core::rad_to_deg(t.state(core::kPhi))},
                        {"theta", core::rad_to_deg(t.state(core::kTheta))},
                        {"psi", core::rad_to_deg(t.state(core::kPsi))}};
+  // Each control in the model's unit ("value", "unit"); angles also as "rad" and "deg".
+  const model::ControlUnit unit = m.limits().unit;
+  j["control_unit"] = model::to_string(unit);
   for (int i = 0; i < core::kControlSize; ++i) {
-    j["controls"][std::string(core::kControlNames[i])] = {
-        {"rad", t.control(i)},
-        {"deg", core::rad_to_deg(t.control(i))},
-        {"fraction", m.limits().fraction(i, t.control(i))}};
+    nlohmann::json c = {{"value", t.control(i)},
+                        {"unit", model::to_string(unit)},
+                        {"fraction", m.limits().fraction(i, t.control(i))}};
+    if (unit == model::ControlUnit::kRadian) {
+      c["rad"] = t.control(i);
+      c["deg"] = core::rad_to_deg(t.control(i));
+    }
+    j["controls"][std::string(core::kControlNames[i])] = c;
   }
   for (int i = 0; i < poles.size(); ++i) j["poles"].push_back({poles(i).real(), poles(i).imag()});
   if (converged) add_trim_details(m, t.state, t.control, air, j);

@@ -250,6 +250,23 @@ TableTrim table_trim_of(Aircraft& aircraft, double speed_kt) {
   return t;
 }
 
+// JSBSim's state in the library's layout and units, with the replay's position.
+core::StateVector<double, 12> stepped_state(JSBSim::FGFDMExec& fdm,
+                                            const core::Vector3<double>& position_NED_m) {
+  core::StateVector<double, 12> x;
+  x(core::kVN) = fdm.GetPropertyValue("velocities/v-north-fps") * kFootM;
+  x(core::kVE) = fdm.GetPropertyValue("velocities/v-east-fps") * kFootM;
+  x(core::kVD) = fdm.GetPropertyValue("velocities/v-down-fps") * kFootM;
+  x(core::kP) = fdm.GetPropertyValue("velocities/p-rad_sec");
+  x(core::kQ) = fdm.GetPropertyValue("velocities/q-rad_sec");
+  x(core::kR) = fdm.GetPropertyValue("velocities/r-rad_sec");
+  x(core::kPhi) = fdm.GetPropertyValue("attitude/phi-rad");
+  x(core::kTheta) = fdm.GetPropertyValue("attitude/theta-rad");
+  x(core::kPsi) = fdm.GetPropertyValue("attitude/psi-rad");
+  core::position_I(x) = position_NED_m;
+  return x;
+}
+
 }  // namespace
 
 TableTrim table_trim(const JsbsimOptions& options, double speed_kt) {
@@ -286,10 +303,23 @@ core::Control rotor_controls_rad(const JsbsimOptions& options,
 Replay replay(const JsbsimOptions& options, const core::StateVector<double, 12>& x0,
               const std::function<core::Control(double t_s)>& controls, double duration_s,
               double step_s) {
-  Aircraft aircraft(options);
-  aircraft.derivative(x0, controls(0.0));  // the initial condition, hidden states settled
+  return replay(
+      options, x0,
+      StateFeedbackControls(
+          [&controls](double t, const core::StateVector<double, 12>&) { return controls(t); }),
+      duration_s, step_s);
+}
+
+Replay replay(const JsbsimOptions& options, const core::StateVector<double, 12>& x0,
+              const StateFeedbackControls& controls, double duration_s, double step_s) {
+  // Loaded with the replay's own step: JSBSim fixes its lag filters' coefficients (FGFilter)
+  // and the rotor's inflow-lag step (FGRotor) from the step at load time, so a Setdt after
+  // loading would advance every lag by the load step on each replay step.
+  JsbsimOptions stepped = options;
+  stepped.settle_step_s = step_s;
+  Aircraft aircraft(stepped);
+  aircraft.derivative(x0, controls(0.0, x0));  // the initial condition, hidden states settled
   auto& fdm = aircraft.fdm();
-  fdm.Setdt(step_s);
   // North and east from the start by the geocentric latitude and longitude on the sphere of
   // the start's radius (JSBSim's distance-from-start properties are great-circle distances,
   // without sign); over a few km that is the flat Earth of the library within 1e-5.
@@ -304,12 +334,17 @@ Replay replay(const JsbsimOptions& options, const core::StateVector<double, 12>&
     r.time_s.push_back(t);
     const double lat = fdm.GetPropertyValue("position/lat-gc-rad");
     const double lon = fdm.GetPropertyValue("position/long-gc-rad");
-    r.position_NED_m.emplace_back(
+    const core::Vector3<double> position(
         x0(core::kRN) + (lat - lat0) * radius_m,
         x0(core::kRE) + (lon - lon0) * radius_m * std::cos(lat0),
         x0(core::kRD) - (fdm.GetPropertyValue("position/h-sl-ft") - h0_ft) * kFootM);
+    r.position_NED_m.push_back(position);
+    core::Control& rotor = r.rotor_controls_rad.emplace_back();
+    for (int i = 0; i < core::kControlSize; ++i)
+      rotor(i) = fdm.GetPropertyValue(kRotorProperty[static_cast<std::size_t>(i)]);
     if (k == steps) break;
-    const core::Control u = controls(t);
+    const core::Control u = controls(t, stepped_state(fdm, position));
+    r.pilot_inputs.push_back(u);
     for (int i = 0; i < core::kControlSize; ++i)
       fdm.SetPropertyValue(kControlProperty[static_cast<std::size_t>(i)], u(i));
     fdm.Run();
@@ -324,6 +359,7 @@ FunctionModel<12> make_jsbsim_model(const JsbsimOptions& options) {
   ControlLimits limits;  // no rate limit: the control system has lags, not rate limits
   limits.min = options.input_min;
   limits.max = options.input_max;
+  limits.unit = ControlUnit::kNormalised;  // the pilot's cmd-norm inputs, not angles
   // Trim starts from the aircraft's own tables at the speed, when it has them: read from a
   // second copy, loaded at the first trim and kept for the next.
   auto tables = std::make_shared<std::optional<Aircraft>>();

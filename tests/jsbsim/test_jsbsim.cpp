@@ -12,12 +12,15 @@
 #include <string>
 
 #include "tss/core/units.hpp"
+#include "tss/inverse/initial_condition.hpp"
 #include "tss/io/input_error.hpp"
 #include "tss/io/maneuver_file.hpp"
 #include "tss/io/model_registry.hpp"
 #include "tss/io/solve_maneuver.hpp"
 #include "tss/models/compiled_models.hpp"
+#include "tss/model/linearize.hpp"
 #include "tss/models/jsbsim/jsbsim_model.hpp"
+#include "tss/sim/tracking_feedback.hpp"
 #include "tss/trajectory/maneuvers.hpp"
 
 using namespace tss;
@@ -147,6 +150,62 @@ TEST(Jsbsim, TheCommandTrimsJsbsimAh1s) {
   EXPECT_EQ(out.rfind("{", 0), 0u) << out;  // JSON alone: JSBSim's banner kept quiet
   EXPECT_NE(out.find("\"model\": \"JSBSim ah1s\""), std::string::npos) << out;
   EXPECT_NE(out.find("\"status\": \"converged\""), std::string::npos) << out;
+  // The pilot's inputs are normalised, not angles: labelled so, with no "rad" or "deg".
+  EXPECT_NE(out.find("\"control_unit\": \"normalised\""), std::string::npos) << out;
+  EXPECT_EQ(out.find("\"deg\""), std::string::npos) << out;
+  EXPECT_EQ(out.find("\"rad\""), std::string::npos) << out;
+}
+
+TEST(Jsbsim, AManeuverOnTheAh1sStartsFromAnEquilibriumAtItsStartsAltitude) {
+  // The hurdle-hop starts 100 m above the origin (1000 ft): JSBSim's air is thinner there, so a
+  // trim at the origin moved up is not an equilibrium (w-dot +0.31 ft/s^2 before the trim was
+  // made at the path's start).
+  const auto hop = trajectory::make_trajectory(trajectory::HurdleHop{});
+  const auto trim =
+      inverse::initial_trim(ah1s_model(), *hop, {core::ExtraCondition::kSideslip, 0.0});
+  ASSERT_EQ(trim.status, core::SolverStatus::kConverged) << trim.message;
+  EXPECT_NEAR(trim.state(core::kRD), -100.0, 1e-12);
+  const auto x_dot = ah1s_model().derivative(trim.state, trim.control);
+  EXPECT_LT(core::velocity_I(x_dot).cwiseAbs().maxCoeff(), 1e-8) << x_dot.transpose();
+  EXPECT_LT(core::rates_B(x_dot).cwiseAbs().maxCoeff(), 1e-8) << x_dot.transpose();
+  const auto at_origin = model::trim(ah1s_model(), level_at_kt(hop->at(0.0).velocity.norm() /
+                                                               core::knots_to_mps(1.0)));
+  EXPECT_GT(trim.control(core::kDeltaC) - at_origin.control(core::kDeltaC), 1e-3)
+      << "more collective in thinner air";
+  // The old start, the origin's trim moved up, is off equilibrium: what the test tells apart.
+  auto moved = at_origin.state;
+  core::position_I(moved) = core::position_I(trim.state);
+  EXPECT_GT(std::abs(ah1s_model().derivative(moved, at_origin.control)(core::kVD)), 0.05);
+}
+
+TEST(Jsbsim, AReplaysLagsRunAtTheReplaysStep) {
+  // A collective step of 0.1 (pilot input) from the 60 kt trim, replayed at 1/120 s. At the
+  // rotor it passes the file's lag filter (Systems/rotor_control.xml,
+  // fcs/collective-ctrl-rad-lag: C1 = 10 1/s, after the gain 0.22 rad per unit input), which
+  // JSBSim steps in Tustin's form y_k = ca (x_k + x_(k-1)) + cb y_(k-1), ca = dt C1 / (2 + dt C1),
+  // cb = (2 - dt C1) / (2 + dt C1): after n steps a unit step has reached 1 - (1 - ca) cb^(n-1)
+  // (19 % after 0.025 s). An aircraft loaded at the settle loop's 1/30 s and stepped at 1/120 s
+  // reaches 56 % there: its coefficients are those of 1/30 s.
+  const auto t = model::trim(ah1s_model(), level_at_kt(60.0));
+  ASSERT_EQ(t.status, core::SolverStatus::kConverged);
+  const double dt = 1.0 / 120.0, c1 = 10.0, gain_rad = 0.22, step = 0.1;
+  core::Control stepped = t.control;
+  stepped(core::kDeltaC) += step;
+  const auto replay = model::jsbsim::replay(
+      ah1s(), t.state, [&](double time_s) { return time_s < 0.5 * dt ? t.control : stepped; },
+      13.0 * dt, dt);
+  const double ca = dt * c1 / (2.0 + dt * c1), cb = (2.0 - dt * c1) / (2.0 + dt * c1);
+  const double before = replay.rotor_controls_rad[0](core::kDeltaC);
+  ASSERT_GE(replay.rotor_controls_rad.size(), 14u);
+  for (int n = 2; n <= 13; ++n) {  // the step is applied from the second step on (t >= dt)
+    const double reached =
+        (replay.rotor_controls_rad[static_cast<std::size_t>(n)](core::kDeltaC) - before) /
+        (gain_rad * step);
+    const int k = n - 1;  // steps taken with the new input
+    EXPECT_NEAR(reached, 1.0 - (1.0 - ca) * std::pow(cb, k - 1), 1e-6) << "after " << k << " steps";
+  }
+  EXPECT_NEAR((replay.rotor_controls_rad[4](core::kDeltaC) - before) / (gain_rad * step), 0.1875,
+              1e-3);
 }
 
 TEST(Jsbsim, PilotInputsMapLinearlyOntoTheRotorInputsOfTheAircraftFile) {
@@ -205,4 +264,43 @@ TEST(Jsbsim, AReplayOfTheTrimFliesStraightOnInAnyDirection) {
       3.0 * core::Vector3<double>(x0(core::kVN), x0(core::kVE), x0(core::kVD));
   EXPECT_LT((replay.position_NED_m.back() - expected).norm(), 0.5)
       << replay.position_NED_m.back().transpose() << " expected " << expected.transpose();
+}
+
+TEST(Jsbsim, AClosedLoopReplayHoldsTheReferenceAgainstAWrongFeedForward) {
+  // The 60 kt trim flown 10 s by JSBSim's own steps with its collective 0.02 too high (a
+  // feed-forward from a model that is not quite the simulator): open loop the aircraft climbs
+  // away from the straight line; with the tracking feedback about that line it stays on it.
+  const auto t = model::trim(ah1s_model(), level_at_kt(60.0));
+  ASSERT_EQ(t.status, core::SolverStatus::kConverged);
+  const double dt = 1.0 / 120.0, duration = 10.0;
+  core::Control biased = t.control;
+  biased(core::kDeltaC) += 0.02;
+  auto reference = [&](double time_s) {
+    core::StateVector<double, 12> x = t.state;
+    core::position_I(x) += time_s * core::velocity_I(t.state);
+    return x;
+  };
+  const auto lin = model::linearize(ah1s_model(), t.state, t.control, 1e-6);
+  const sim::TrackingFeedback feedback =
+      sim::tracking_gain(lin.A, lin.B, ah1s_model().limits(), t.state(core::kPsi), dt);
+  const auto open = model::jsbsim::replay(
+      ah1s(), t.state, [&](double) { return biased; }, duration, dt);
+  const auto closed = model::jsbsim::replay(
+      ah1s(), t.state,
+      model::jsbsim::StateFeedbackControls(
+          [&](double time_s, const core::StateVector<double, 12>& x) {
+            return core::Control(biased + feedback.correction(x, reference(time_s)));
+          }),
+      duration, dt);
+  const double open_end =
+      (open.position_NED_m.back() - core::position_I(reference(duration))).norm();
+  double closed_largest = 0.0;
+  for (std::size_t k = 0; k < closed.time_s.size(); ++k)
+    closed_largest = std::max(
+        closed_largest,
+        (closed.position_NED_m[k] - core::position_I(reference(closed.time_s[k]))).norm());
+  EXPECT_GT(open_end, 5.0);  // measured 22.2 m
+  EXPECT_LT(closed_largest, 0.5);  // measured 0.20 m
+  // The feedback takes the collective back by about the bias (the trim's own holds the line).
+  EXPECT_NEAR(closed.pilot_inputs.back()(core::kDeltaC), t.control(core::kDeltaC), 0.005);
 }

@@ -21,6 +21,7 @@ model::BasicTrimResult<Model::kStateSize> initial_trim(const Model& model,
                                                        const env::AirField* air = nullptr) {
   const auto p0 = desired.at(0.0);
   model::TrimRequest req;
+  req.position_NED_m = p0.position;  // an equilibrium where the path starts, not at the origin
   if (air) req.air = air->at(0.0, p0.position);
   req.speed_mps = p0.velocity.norm();
   req.track_rad = req.speed_mps > 1e-6 ? std::atan2(p0.velocity(1), p0.velocity(0)) : 0.0;
@@ -29,9 +30,7 @@ model::BasicTrimResult<Model::kStateSize> initial_trim(const Model& model,
     req.condition = ExtraCondition::kHeading;
     req.heading_rad = constraint.target_rad(0.0);
   }
-  auto trim = model::trim(model, req);
-  core::position_I(trim.state) = p0.position;
-  return trim;
+  return model::trim(model, req);
 }
 
 // Zero sideslip (or the heading north at hover).

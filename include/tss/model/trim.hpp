@@ -29,6 +29,10 @@ struct TrimRequest {
   Condition condition = Condition::kSideslip;
   double sideslip_rad = 0.0;
   double heading_rad = 0.0;
+  // Where the aircraft is (north-east-down, m): the trim is an equilibrium there, for a model
+  // whose derivative reads its position (an altitude of its own, as JSBSim's); R_D = 0 is the
+  // origin's altitude.
+  core::Vector3<double> position_NED_m = core::Vector3<double>::Zero();
   // The air the trim is in (a steady wind over the point, the density at altitude, the height
   // above the ground); none: calm ISA sea-level air. The speed and track stay over the ground
   // and the sideslip is relative to the air.
@@ -82,6 +86,7 @@ template <int StateSize>
 core::StateVector<double, StateSize> trim_state(const TrimRequest& req,
                                                 const TrimVector<StateSize>& z) {
   core::StateVector<double, StateSize> x = core::StateVector<double, StateSize>::Zero();
+  core::position_I(x) = req.position_NED_m;
   x(core::kVN) = req.speed_mps * std::cos(req.track_rad);
   x(core::kVE) = req.speed_mps * std::sin(req.track_rad);
   x(core::kPhi) = z(0);

@@ -88,15 +88,29 @@ std::vector<std::vector<double>> settled_properties(const JsbsimOptions& options
                                                     const std::vector<std::string>& names);
 
 // JSBSim flying a control history by its own time stepping (not the settle-loop derivative):
-// from x0 (its hidden states settled there first), with the pilot's inputs controls(t) held
-// over each of JSBSim's steps of step_s, for duration_s. The positions are north-east-down
-// from x0's position (JSBSim's distance from the start and its altitude), m.
+// the aircraft loaded with a step of step_s (its lags' coefficients are fixed at load), from x0
+// (its hidden states settled there first), with the pilot's inputs controls(t) held over each
+// step, for duration_s. The positions are north-east-down from x0's position (JSBSim's distance
+// from the start and its altitude), m; the rotor inputs (lateral, longitudinal, collective, tail
+// rotor, rad) are what the control system's lags made of the inputs by then; the pilot inputs
+// are those applied over the step that starts there (none after the last sample).
 struct Replay {
   std::vector<double> time_s;
   std::vector<core::Vector3<double>> position_NED_m;
+  std::vector<core::Control> rotor_controls_rad;
+  std::vector<core::Control> pilot_inputs;
 };
 Replay replay(const JsbsimOptions& options, const core::StateVector<double, 12>& x0,
               const std::function<core::Control(double t_s)>& controls, double duration_s,
               double step_s);
+
+// The same, closed loop: the pilot's inputs of each step are controls(t, x) for JSBSim's state x
+// at its start, in the library's units and layout (north-east-down positions from x0's as above,
+// JSBSim's NED velocity, Euler angles and body rates): a tracking feedback
+// (tss/sim/tracking_feedback.hpp) about an inverse solution, or any law of the user's.
+using StateFeedbackControls =
+    std::function<core::Control(double t_s, const core::StateVector<double, 12>& x)>;
+Replay replay(const JsbsimOptions& options, const core::StateVector<double, 12>& x0,
+              const StateFeedbackControls& controls, double duration_s, double step_s);
 
 }  // namespace tss::model::jsbsim
