@@ -13,12 +13,15 @@
 
 #include "lagged_bo105.hpp"
 #include "model_fixtures.hpp"
+#include "tss/core/number_text.hpp"
 #include "tss/core/units.hpp"
 #include "tss/io/input_error.hpp"
 #include "tss/io/maneuver_file.hpp"
+#include "tss/io/run_output.hpp"
 #include "tss/io/solve_maneuver.hpp"
 #include "tss/io/trim_report.hpp"
 #include "tss/models/compiled_models.hpp"
+#include "tss/sim/forward_simulation.hpp"
 #include "tss/trajectory/maneuvers.hpp"
 
 using namespace tss;
@@ -68,6 +71,23 @@ model::FunctionModel<12> altitude_dependent_bo105() {
       [m](const auto& x, const auto& u) {
         auto x_dot = m.derivative(x, u);
         x_dot(core::kVD) += 0.01 * x(core::kRD);
+        return x_dot;
+      },
+      [m](double speed_mps) { return m.initial_trim_guess(speed_mps); });
+}
+
+// The 12-state Bo-105 failing once it is north of north_m: throws, or gives NaN.
+model::FunctionModel<12> failing_beyond(double north_m, Failure how) {
+  const auto m = bo105();
+  return model::FunctionModel<12>(
+      "failing beyond", m.limits(),
+      [m, north_m, how](const auto& x, const auto& u) {
+        auto x_dot = m.derivative(x, u);
+        if (x(core::kRN) > north_m) {
+          if (how == Failure::kThrow)
+            throw std::runtime_error("no table beyond " + core::number_text(north_m) + " m");
+          x_dot(core::kQ) = std::numeric_limits<double>::quiet_NaN();
+        }
         return x_dot;
       },
       [m](double speed_mps) { return m.initial_trim_guess(speed_mps); });
@@ -139,6 +159,63 @@ TEST(FunctionModel, AFailureAnywhereIsAnAbortedRunWithTheMessage) {
                 std::string::npos)
           << nan.message;
     }
+  }
+}
+
+TEST(FunctionModel, AFailureMidFlightKeepsTheFlightUpToIt) {
+  // The model fails beyond 500 m north (about 16.8 s into the 30 m/s hurdle-hop, whose path
+  // climbs), as a model whose table ends there: the result is aborted about then, says it, and
+  // keeps (and writes) the flight to there, the whole run's own up to its last slow interval
+  // (the paper's scheme ends its command level there), by every method and scheme; the
+  // verifying flight's RK4 and CVODE keep theirs too.
+  using Step = inverse::LoOptions::StepSolver;
+  struct Case {
+    inverse::Method method;
+    Step step;
+    bool drift_correction;
+  };
+  const Case cases[] = {{inverse::Method::kTss, Step::kNewton, true},
+                        {inverse::Method::kTss, Step::kNewton, false},
+                        {inverse::Method::kLo, Step::kNewton, true}};
+  for (const auto& c : cases) {
+    for (const Failure how : {Failure::kThrow, Failure::kNaN}) {
+      inverse::SolveOptions options;
+      options.method = c.method;
+      options.lo_solver = c.step;
+      options.tss.drift_correction = c.drift_correction;
+      const auto whole = inverse::solve(failing_beyond(1e9, how), hop(), kZeroSideslip, options);
+      ASSERT_TRUE(whole.ok()) << whole.message;
+      const auto r = inverse::solve(failing_beyond(500.0, how), hop(), kZeroSideslip, options);
+      SCOPED_TRACE(r.message);
+      EXPECT_EQ(r.status, core::SolverStatus::kAborted);
+      EXPECT_NE(r.message.find("inverse simulation aborted at t = "), std::string::npos);
+      EXPECT_NE(r.message.find(how == Failure::kThrow ? "beyond 500 m" : "not finite"),
+                std::string::npos);
+      EXPECT_GT(r.failure_time_s, 12.0);
+      EXPECT_LT(r.failure_time_s, 17.5);
+      EXPECT_DOUBLE_EQ(r.end_time_s, r.failure_time_s);
+      ASSERT_GT(r.flown.time_s.size(), 10u);
+      EXPECT_LE(r.flown.time_s.back(), r.failure_time_s + 1e-9);
+      EXPECT_LT(r.flown.state.back()(core::kRN), 501.0);
+      EXPECT_TRUE(io::was_flown(r));
+      // The flight up to a second before is the whole run's.
+      std::size_t k = 0;
+      while (r.flown.time_s[k + 1] < r.failure_time_s - 1.0) ++k;
+      EXPECT_LT((r.flown.state[k] - whole.flown.state[k]).cwiseAbs().maxCoeff(), 1e-9);
+    }
+  }
+  // The verifying flight alone: a failure inside RK4's and CVODE's steps ends the flight there.
+  for (const sim::Integrator integrator : {sim::Integrator::kRk4, sim::Integrator::kCvode}) {
+    sim::SimulationOptions o;
+    o.integrator = integrator;
+    o.step_s = 0.01;
+    const auto t = model::trim(bo105(), {.speed_mps = 30.0});
+    const auto flight = sim::simulate(failing_beyond(150.0, Failure::kThrow), t.state,
+                                      sim::ConstantControl{t.control}, 0.0, 10.0, o);
+    EXPECT_FALSE(flight.ok);
+    EXPECT_NE(flight.message.find("beyond 150 m"), std::string::npos) << flight.message;
+    EXPECT_GT(flight.time_s.back(), 4.0);  // 150 m at 30 m/s: 5 s
+    EXPECT_LT(flight.time_s.back(), 5.1);
   }
 }
 

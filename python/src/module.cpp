@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "interrupt.hpp"
 #include "python_model.hpp"
 #include "run.hpp"
 #include "tss/core/state.hpp"
@@ -332,6 +333,28 @@ nb::list trajectory_kinds() {
 
 NB_MODULE(_core, m) {
   m.doc() = "Compiled core of tss_inverse (use the tss_inverse package, not this module)";
+  // A stopped solve (interrupt.hpp) raises the model's KeyboardInterrupt, SystemExit or
+  // MemoryError again; one stopped by another thread's raises KeyboardInterrupt.
+  nb::register_exception_translator([](const std::exception_ptr& p, void*) {
+    try {
+      std::rethrow_exception(p);
+    } catch (const tss::python::SolveInterrupted& stop) {
+      if (stop.cause) {
+        try {
+          std::rethrow_exception(stop.cause);
+        } catch (nb::python_error& e) {
+          e.restore();
+          return;
+        }
+      }
+      PyErr_SetString(PyExc_KeyboardInterrupt,
+                      "the solve was stopped: another one was interrupted");
+    }
+  });
+  m.def("request_interrupt", &tss::python::request_interrupt,
+        "Stops every running solve at its next step or model call (solve_many's Ctrl-C).");
+  m.def("clear_interrupt", &tss::python::clear_interrupt,
+        "Lets solves run again once the stopped ones are done.");
   // The library's own names of the state and control entries (tss/core/state.hpp): the
   // package's STATE_NAMES and CONTROL_NAMES are these, never a copy.
   auto names = [](const auto& table) {

@@ -5,17 +5,29 @@
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
+#include <atomic>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "interrupt.hpp"
+#include "tss/core/number_text.hpp"
 #include "tss/models/function/plugin.hpp"
 
 namespace nb = nanobind;
 
 namespace tss::python {
+
+namespace {
+std::atomic<bool> interrupt_flag{false};
+}  // namespace
+
+void request_interrupt() { interrupt_flag = true; }
+void clear_interrupt() { interrupt_flag = false; }
+bool interrupt_requested() { return interrupt_flag; }
 
 namespace {
 
@@ -63,18 +75,40 @@ std::string exception_text(const nb::python_error& e) {
   return value.empty() ? type : type + ": " + value;
 }
 
-// `result` as N doubles, or a std::runtime_error that says what came back instead.
+// The Python exception being handled as a C++ one: a stop (KeyboardInterrupt, SystemExit,
+// MemoryError) as SolveInterrupted, anything else a std::runtime_error with `what` and the
+// exception's type and text (the run's `aborted` message).
+[[noreturn]] void rethrow_python_error(const nb::python_error& e, const std::string& what) {
+  if (e.matches(PyExc_KeyboardInterrupt) || e.matches(PyExc_SystemExit) ||
+      e.matches(PyExc_MemoryError))
+    throw SolveInterrupted{std::current_exception()};
+  throw std::runtime_error(what + " raised " + exception_text(e));
+}
+
+// `result` as N doubles, or a std::runtime_error that says what came back instead. A float64
+// array is read as it is; anything else as NumPy sees it, real numbers only (no strings, no
+// complex values whose imaginary part a conversion would drop).
 template <int N>
 core::StateVector<double, N> state_of(const nb::object& result, const std::string& what) {
   using Input = nb::ndarray<double, nb::ndim<1>, nb::device::cpu>;
   Input values;
-  if (!nb::try_cast(result, values, true)) {
+  if (!nb::try_cast(result, values, false)) {
     nb::object converted;
-    try {  // a list or another array-like: as NumPy sees it
-      converted = nb::module_::import_("numpy").attr("asarray")(result, "float64");
+    std::string not_real;
+    try {
+      const nb::object array = nb::module_::import_("numpy").attr("asarray")(result);
+      const nb::object dtype = array.attr("dtype");
+      const auto kind = nb::cast<std::string>(nb::str(dtype.attr("kind")));
+      if (kind == "i" || kind == "u" || kind == "f")
+        converted = array.attr("astype")("float64");
+      else if (kind == "c" || kind == "U" || kind == "S" || kind == "b")
+        not_real = nb::cast<std::string>(nb::str(dtype));  // objects: as not an array below
     } catch (const nb::python_error&) {
     }
-    if (!converted.is_valid() || !nb::try_cast(converted, values, true)) {
+    if (!not_real.empty())
+      throw std::runtime_error(what + " returned values of type " + not_real +
+                               ", not real floats");
+    if (!converted.is_valid() || !nb::try_cast(converted, values, false)) {
       throw std::runtime_error(what + " returned " +
                                nb::cast<std::string>(nb::str(result.type().attr("__name__"))) +
                                ", not a 1-D array of " + std::to_string(N) + " floats");
@@ -88,6 +122,25 @@ core::StateVector<double, N> state_of(const nb::object& result, const std::strin
   const auto view = values.view();
   for (int i = 0; i < N; ++i) x_dot(i) = view(static_cast<std::size_t>(i));
   return x_dot;
+}
+
+// The solvers difference the derivative and repeat it: a second call with the same (x, u) that
+// answers otherwise (a call counter, noise, a hidden filter) is refused, as a ValueError out of
+// the solve (interrupt.hpp), on the model's first call. NaN equals NaN here.
+template <int N>
+void check_repeatable(const core::StateVector<double, N>& first,
+                      const core::StateVector<double, N>& second) {
+  for (int i = 0; i < N; ++i) {
+    const bool same = first(i) == second(i) || (std::isnan(first(i)) && std::isnan(second(i)));
+    if (same) continue;
+    const std::string text =
+        "error: model.derivative: two calls with the same (x, u) gave different answers (entry " +
+        std::to_string(i) + ": " + core::number_text(first(i)) + ", then " +
+        core::number_text(second(i)) +
+        "): it must be a pure function of x and u, without counters, noise or hidden state";
+    PyErr_SetString(PyExc_ValueError, text.c_str());
+    throw SolveInterrupted{std::make_exception_ptr(nb::python_error())};
+  }
 }
 
 template <int N>
@@ -108,13 +161,18 @@ model::FunctionModel<N> make_model(const nb::object& adapter) {
     limits.unit = model::ControlUnit::kNormalised;
   auto derivative = std::make_shared<SharedCallable>(adapter.attr("derivative"));
   const std::string what = "model " + name + ": derivative(x, u)";
-  auto derivative_function = [derivative, what](const core::StateVector<double, N>& x,
-                                                const core::Control& u) {
+  auto unchecked = std::make_shared<std::atomic<bool>>(true);  // purity not yet checked
+  auto derivative_function = [derivative, what, unchecked](const core::StateVector<double, N>& x,
+                                                           const core::Control& u) {
     nb::gil_scoped_acquire gil;
+    throw_if_interrupted();  // another thread's model was stopped: this one stops too
     try {
-      return state_of<N>(derivative->get()(to_numpy(x), to_numpy(u)), what);
+      const auto x_dot = state_of<N>(derivative->get()(to_numpy(x), to_numpy(u)), what);
+      if (unchecked->exchange(false))
+        check_repeatable<N>(x_dot, state_of<N>(derivative->get()(to_numpy(x), to_numpy(u)), what));
+      return x_dot;
     } catch (const nb::python_error& e) {
-      throw std::runtime_error(what + " raised " + exception_text(e));
+      rethrow_python_error(e, what);
     }
   };
   typename model::FunctionModel<N>::TrimGuessFunction guess_function;
@@ -136,7 +194,7 @@ model::FunctionModel<N> make_model(const nb::object& adapter) {
         for (int i = 0; i < g.internal.size(); ++i) g.internal(i) = internal.at(std::size_t(i));
         return g;
       } catch (const nb::python_error& e) {
-        throw std::runtime_error(guess_what + " raised " + exception_text(e));
+        rethrow_python_error(e, guess_what);
       }
     };
   }

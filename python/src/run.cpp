@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "interrupt.hpp"
 #include "tss/io/input_error.hpp"
 #include "tss/io/solve_maneuver.hpp"
 
@@ -36,6 +37,9 @@ Run solve_maneuver(const std::string& yaml_text, const std::string& file_label,
                    const io::ModelSource* given_model) {
   Run run;
   run.maneuver = parse_or_throw(yaml_text, file_label, base_directory, overrides, given_model);
+  // A stop requested elsewhere (interrupt.hpp) ends this solve too, at its next slow interval
+  // or step, whatever its model.
+  run.maneuver.solver.progress = [](double, double) { throw_if_interrupted(); };
   const double t0 = thread_cpu_seconds();
   io::FlownManeuver flown = io::solve_maneuver(run.maneuver);
   run.model_name = std::move(flown.model_name);

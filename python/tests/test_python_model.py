@@ -119,6 +119,76 @@ def test_a_failing_python_model_is_an_aborted_result_with_the_message(how, calls
     assert FAILURES[how] in str(failure.value)
 
 
+class FailingBeyond(LinearBo105):
+    """The Bo-105 whose derivative is NaN (or raises) once it is north of 500 m, about 16.8 s
+    into the 30 m/s hurdle-hop: a model whose data ends there."""
+
+    def __init__(self, how):
+        super().__init__(TRIM_SPEED, MODEL_FILE)
+        self.name = "failing beyond"
+        self.how = how
+
+    def derivative(self, x, u):
+        x_dot = super().derivative(x, u)
+        if x[9] > 500.0:
+            if self.how == "raise":
+                raise ValueError("no table beyond 500 m")
+            x_dot[4] = math.nan
+        return x_dot
+
+
+@pytest.mark.parametrize("how", ["nan", "raise"])
+def test_a_failure_mid_flight_keeps_the_flight_up_to_it(how, tmp_path):
+    result = tss_inverse.solve(HOP, model=FailingBeyond(how))
+    assert result.status == "aborted"
+    assert "inverse simulation aborted at t = " in result.message
+    assert result.flown
+    failure = result.report["failure_time_s"]
+    assert 12.0 < failure < 17.5  # the hop passes 500 m at about 16.8 s (its path climbs)
+    assert len(result.time) > 100 and result.time[-1] <= failure + 1e-9
+    assert result.position[-1, 0] < 501.0
+    result.to_csv(tmp_path / "partial.csv")
+    assert len((tmp_path / "partial.csv").read_text().splitlines()) == len(result.time) + 1
+
+
+class Stopping(LinearBo105):
+    """The Bo-105 whose derivative raises `stop` (KeyboardInterrupt: a Ctrl-C inside it) after
+    `calls` calls, counted over every thread."""
+
+    def __init__(self, stop, calls):
+        super().__init__(TRIM_SPEED, MODEL_FILE)
+        self.stop, self.calls, self.count = stop, calls, 0
+
+    def derivative(self, x, u):
+        self.count += 1
+        if self.count > self.calls:
+            raise self.stop("stop here")
+        return super().derivative(x, u)
+
+
+@pytest.mark.parametrize("stop", [KeyboardInterrupt, SystemExit, MemoryError])
+def test_a_stop_inside_a_model_leaves_solve_as_raised(stop):
+    with pytest.raises(stop, match="stop here"):
+        tss_inverse.solve(HOP, model=Stopping(stop, 3000))
+    with pytest.raises(stop):  # in the trim too
+        tss_inverse.trim(Stopping(stop, 3), speed_mps=TRIM_SPEED)
+    assert tss_inverse.solve(HOP).ok  # nothing left behind that stops the next solve
+
+
+def test_a_stop_inside_one_case_stops_every_thread_of_solve_many():
+    import threading
+    import time
+    model = Stopping(KeyboardInterrupt, 8000)  # in the first cases' solves (about 20000 each)
+    threads_before = threading.active_count()
+    with pytest.raises(KeyboardInterrupt):
+        tss_inverse.solve_many([HOP] * 6, threads=2, model=model)
+    calls = model.count
+    time.sleep(0.3)
+    assert model.count == calls  # no solve still calling the model
+    assert threading.active_count() == threads_before
+    assert tss_inverse.solve_many([HOP] * 2, threads=2)[1].ok  # and the next ones run
+
+
 class Lagged(LinearBo105):
     """13 states: the Bo-105 and a first-order lag of the collective that feeds nothing back."""
 
@@ -156,6 +226,12 @@ def test_a_python_models_own_states_follow_the_rigid_body(bo105, flown):
     (lambda m: m.control_rate_limits.update(delta_A=0), "model.control_rate_limits.delta_A: expected a positive rate"),
     (lambda m: setattr(m, "derivative", None), "model.derivative: missing"),
     (lambda m: setattr(m, "control_unit", "deg"), "model.control_unit: expected one of rad, normalised"),
+    (lambda m: setattr(m, "state_size", "abc"), "model.state_size: expected an integer, got 'abc'"),
+    (lambda m: setattr(m, "state_size", "12"), "model.state_size: expected an integer, got '12'"),
+    (lambda m: setattr(m, "state_size", math.nan), "model.state_size: expected an integer, got nan"),
+    (lambda m: setattr(m, "state_size", math.inf), "model.state_size: expected an integer, got inf"),
+    (lambda m: setattr(m, "state_size", [12]), r"model.state_size: expected an integer, got \[12\]"),
+    (lambda m: setattr(m, "state_size", 12.5), "model.state_size: expected an integer, got 12.5"),
 ])
 def test_a_model_that_breaks_the_protocol_is_a_value_error_naming_the_attribute(change, field):
     model = LinearBo105(TRIM_SPEED, MODEL_FILE)
@@ -185,6 +261,53 @@ def test_a_model_says_the_unit_of_its_controls():
     with pytest.raises(ValueError, match=r"model\.control_rate_limits_deg_s: the model's controls "
                                          r"are normalised inputs"):
         tss_inverse.solve(HOP, {"model.control_rate_limits_deg_s.theta_0": 10}, model=normalised)
+
+
+class Returning(LinearBo105):
+    """The Bo-105 whose derivative's values come back converted by `convert`."""
+
+    def __init__(self, convert):
+        super().__init__(TRIM_SPEED, MODEL_FILE)
+        self.convert = convert
+
+    def derivative(self, x, u):
+        return self.convert(super().derivative(x, u))
+
+
+@pytest.mark.parametrize("convert, words", [
+    (lambda v: [str(value) for value in v], "returned values of type <U"),
+    (lambda v: v.astype(complex), "returned values of type complex128, not real floats"),
+    (lambda v: v + 0j, "returned values of type complex128, not real floats"),
+])
+def test_a_derivative_must_return_real_numbers(convert, words):
+    result = tss_inverse.solve(HOP, model=Returning(convert))
+    assert result.status == "aborted"
+    assert words in result.message
+
+
+def test_lists_and_other_real_arrays_are_read_as_floats():
+    assert tss_inverse.solve(HOP, model=Returning(list)).ok
+    assert tss_inverse.solve(HOP, model=Returning(tuple)).ok
+
+
+class Impure(LinearBo105):
+    """The Bo-105 with a call counter in its answer: not a function of (x, u)."""
+
+    def __init__(self):
+        super().__init__(TRIM_SPEED, MODEL_FILE)
+        self.calls = 0
+
+    def derivative(self, x, u):
+        self.calls += 1
+        return super().derivative(x, u) + 1e-9 * self.calls
+
+
+def test_a_derivative_that_is_not_a_function_of_its_arguments_is_refused():
+    with pytest.raises(ValueError, match=r"model\.derivative: two calls with the same \(x, u\) "
+                                         r"gave different answers .*must be a pure function"):
+        tss_inverse.solve(HOP, model=Impure())
+    with pytest.raises(ValueError, match="must be a pure function"):
+        tss_inverse.trim(Impure(), speed_mps=TRIM_SPEED)
 
 
 def delattr_class(model, name):

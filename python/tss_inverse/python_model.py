@@ -23,7 +23,9 @@ and optionally
                            "internal": [state_size - 12 floats]}: where trim starts (default:
                           level, mid-range controls, zero internal states)
 
-The attributes are checked once, here, with errors that name them. The model sees calm ISA
+The attributes are checked once, here, with errors that name them; derivative() must return
+real numbers (no strings, no complex values) and be a pure function of (x, u): its first call
+is made twice and two different answers are a ValueError out of the solve. The model sees calm ISA
 sea-level air only (it has no air argument): a maneuver with an environment is refused.
 Whatever derivative() does wrong when called, raise, return the wrong number of values or a
 NaN, ends the run as status "aborted" with the message (the Python exception's type and text),
@@ -57,6 +59,17 @@ def _number(field: str, value: Any) -> float:
     return number
 
 
+def _is_integer(value: Any) -> bool:
+    """An int, or a float with an integer value; not a bool, a string, a list, NaN or inf."""
+    if isinstance(value, (bool, str, bytes)):
+        return False
+    try:
+        number = float(value)
+        return math.isfinite(number) and number.is_integer() and int(number) == value
+    except (TypeError, ValueError, OverflowError):
+        return False
+
+
 def _per_control(field: str, table: Any, required: bool) -> dict[str, Any]:
     if not isinstance(table, Mapping):
         _fail(field, f"expected a mapping of {', '.join(CONTROL_NAMES)} to values, got {table!r}")
@@ -80,7 +93,7 @@ class ModelAdapter:
         size = getattr(model, "state_size", None)
         if size is None:
             _fail("state_size", "missing: the model's number of states (12 rigid-body, then its own)")
-        if isinstance(size, bool) or int(size) != size:
+        if not _is_integer(size):
             _fail("state_size", f"expected an integer, got {size!r}")
         self.state_size = int(size)
         if not RIGID_BODY_STATES <= self.state_size <= LARGEST_STATE_SIZE:

@@ -2,13 +2,35 @@
 
 from __future__ import annotations
 
+import contextlib
 from concurrent.futures import ThreadPoolExecutor
-from typing import Any, Iterable, Mapping, Optional
+from typing import Any, Iterable, Iterator, Mapping, Optional
 
 from . import _core
 from ._maneuver import ManeuverSource, ManeuverText, override_pairs
 from .python_model import adapter_of
 from .result import Result
+
+
+# Exceptions that stop a script, not one case: raised by a model, they leave solve() as they
+# are (not an "aborted" result), and a pool of solves stops all of them.
+STOP_EXCEPTIONS = (KeyboardInterrupt, SystemExit, MemoryError)
+
+
+@contextlib.contextmanager
+def stoppable_pool(workers: int) -> Iterator[ThreadPoolExecutor]:
+    """A thread pool whose solves all stop, at their next step or model call, when the waiting
+    thread meets a STOP_EXCEPTIONS (Ctrl-C, or one raised by a case's model); no thread is left
+    running when it is re-raised."""
+    pool = ThreadPoolExecutor(max_workers=workers)
+    try:
+        yield pool
+    except STOP_EXCEPTIONS:
+        _core.request_interrupt()
+        raise
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
+        _core.clear_interrupt()
 
 
 def solve(maneuver: ManeuverSource, overrides: Optional[Mapping[str, Any]] = None, *,
@@ -23,7 +45,8 @@ def solve(maneuver: ManeuverSource, overrides: Optional[Mapping[str, Any]] = Non
     model: a model written in Python (tss_inverse.python_model's protocol) flown instead of
         the file's model.builtin or model.file; the file's other model keys (trim_speed,
         control_rate_limits_deg_s) apply to it. Its failures are a result with status
-        "aborted" and the Python exception's message.
+        "aborted" and the Python exception's message, with the flight up to the failure;
+        KeyboardInterrupt, SystemExit and MemoryError raised by it leave solve() as raised.
 
     Returns a Result whatever the run's outcome (status "saturated", "diverged", ...). Raises
     ValueError for bad input: the command's message ("error: FILE:LINE: field: ...") or, for a
@@ -63,6 +86,8 @@ def solve_many(cases: Iterable[tuple[ManeuverSource, Mapping[str, Any]] | Maneuv
     A case is a maneuver (path or dict) or a (maneuver, overrides) pair. A case with bad input
     raises its ValueError here, after the others have finished. model: a Python model flown in
     every case (as solve's); its derivatives take the GIL, so threads do not run them at once.
+    Ctrl-C, or a KeyboardInterrupt, SystemExit or MemoryError from a case's model, stops every
+    case (at its next step or model call) and is raised once no thread is running.
     """
     adapter = None if model is None else adapter_of(model)
     prepared = []
@@ -73,5 +98,5 @@ def solve_many(cases: Iterable[tuple[ManeuverSource, Mapping[str, Any]] | Maneuv
         raise ValueError(f"threads: must be at least 1, got {threads}")
     if threads == 1:
         return [_solve_text(t, o, adapter) for t, o in prepared]
-    with ThreadPoolExecutor(max_workers=threads) as pool:
+    with stoppable_pool(threads) as pool:
         return list(pool.map(lambda case: _solve_text(*case, adapter), prepared))

@@ -8,7 +8,7 @@ import math
 import os
 import sys
 import time
-from concurrent.futures import ThreadPoolExecutor, as_completed
+from concurrent.futures import as_completed
 from typing import Any, Callable, Iterable, Mapping, Optional, Sequence
 
 import pandas as pd
@@ -17,7 +17,7 @@ from . import _core
 from ._maneuver import ManeuverSource, ManeuverText, override_pairs
 from .python_model import adapter_of
 from .result import Result
-from .solving import check_text, solve_text
+from .solving import check_text, solve_text, stoppable_pool
 
 # A Dask task should last seconds, so that scheduling (milliseconds per task) stays small.
 TARGET_TASK_SECONDS = 2.0
@@ -187,7 +187,7 @@ def sweep(base: ManeuverSource, grid: Optional[Mapping[str, Sequence[Any]]] = No
         if client is not None:
             _run_on_dask(client, text, chunks, rows, bar.update, model)
         else:
-            with ThreadPoolExecutor(max_workers=workers) as pool:
+            with stoppable_pool(workers) as pool:
                 futures = [pool.submit(solve_chunk, text, chunk, adapter) for chunk in chunks]
                 for future in as_completed(futures):
                     done = future.result()

@@ -9,6 +9,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <string>
 
 namespace tss::sim {
@@ -26,14 +27,22 @@ struct CvodeIntegrator::Impl {
   double t = 0.0;
   bool initialised = false;
   std::string error;  // CVODE's last error message, kept for ours instead of printed
+  std::string model_error;  // the model's exception in the right-hand side, if any
 
   static void on_error(int, const char*, const char*, char* message, void* user) {
     static_cast<Impl*>(user)->error = message;
   }
 
+  // A model's exception must not unwind through CVODE's C frames: its text is kept and CVODE
+  // told the right-hand side failed unrecoverably (the flight ends there, with the text).
   static int f(sunrealtype t, N_Vector y_in, N_Vector ydot, void* user) {
     auto* self = static_cast<Impl*>(user);
-    self->rhs(t, N_VGetArrayPointer(y_in), self->u, N_VGetArrayPointer(ydot));
+    try {
+      self->rhs(t, N_VGetArrayPointer(y_in), self->u, N_VGetArrayPointer(ydot));
+    } catch (const std::exception& e) {
+      self->model_error = std::string("the model failed: ") + e.what();
+      return -1;
+    }
     return 0;
   }
 
@@ -93,6 +102,7 @@ bool CvodeIntegrator::advance(double t_end, const core::Control& u, double* x_ou
     message_ = std::string("CVODE failed: ") + name;
     std::free(name);
     if (!impl_->error.empty()) message_ += " (" + impl_->error + ")";
+    if (!impl_->model_error.empty()) message_ += ": " + impl_->model_error;
     return false;
   }
   return true;

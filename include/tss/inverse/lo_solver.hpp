@@ -19,6 +19,7 @@
 #include <string>
 
 #include "tss/inverse/lo_slsqp_step.hpp"
+#include "tss/inverse/model_failure.hpp"
 #include "tss/inverse/options.hpp"
 #include "tss/inverse/power_limit.hpp"
 #include "tss/inverse/result.hpp"
@@ -107,35 +108,41 @@ class LoSolver {
       slsqp.emplace(f, options_, constraint_.kind);
     for (int k = 0; k < steps; ++k) {
       const double t = k * options_.step_s;
-      const double t_target = t + options_.delay_s;
-      const core::Vector3<double> target_position = desired_.at(t_target).position;
-      const LookAheadTarget target{target_position, constraint_.target_rad(t_target), t,
-                                   f.wind_I_mps(t_target, target_position)};
-      ControlBox box = step_box(model_.limits(), u, options_.step_s);
-      // hold, with a power limit: the collective no higher than the power allows here.
-      const CollectiveCeiling ceiling = ceilings_.at(t, x, u, air_);
-      const bool power_bound =
-          cap_collective(box.lo(core::kDeltaC), box.hi(core::kDeltaC), ceiling);
-      const StepOutcome step = slsqp ? step_by_slsqp(*slsqp, x, target, u, box, result.stats)
-                                     : step_by_newton(f, x, target, u, k > 0 ? &u_before : nullptr,
-                                                      box, jacobian, result.stats);
-      if (step.status == core::SolverStatus::kConverged) {
-        record_step_hold(step, u, t, box, power_bound ? &ceiling : nullptr);
-        const bool on_a_bound =
-            std::any_of(step.bounds.begin(), step.bounds.end(),
-                        [](numerics::Bound b) { return b != numerics::Bound::kFree; });
-        if (step.unmet && !on_a_bound) ++result.unmet_held_steps;
-      }
-      if (step.status != core::SolverStatus::kConverged) {
-        stop_at(step, t, result);
+      try {  // a model's exception ends the run at this step, the steps before it kept
+        const double t_target = t + options_.delay_s;
+        const core::Vector3<double> target_position = desired_.at(t_target).position;
+        const LookAheadTarget target{target_position, constraint_.target_rad(t_target), t,
+                                     f.wind_I_mps(t_target, target_position)};
+        ControlBox box = step_box(model_.limits(), u, options_.step_s);
+        // hold, with a power limit: the collective no higher than the power allows here.
+        const CollectiveCeiling ceiling = ceilings_.at(t, x, u, air_);
+        const bool power_bound =
+            cap_collective(box.lo(core::kDeltaC), box.hi(core::kDeltaC), ceiling);
+        const core::Control* before = k > 0 ? &u_before : nullptr;
+        const StepOutcome step =
+            slsqp ? step_by_slsqp(*slsqp, x, target, u, box, result.stats)
+                  : step_by_newton(f, x, target, u, before, box, jacobian, result.stats);
+        if (step.status == core::SolverStatus::kConverged) {
+          record_step_hold(step, u, t, box, power_bound ? &ceiling : nullptr);
+          const bool on_a_bound =
+              std::any_of(step.bounds.begin(), step.bounds.end(),
+                          [](numerics::Bound b) { return b != numerics::Bound::kFree; });
+          if (step.unmet && !on_a_bound) ++result.unmet_held_steps;
+        }
+        if (step.status != core::SolverStatus::kConverged) {
+          stop_at(step, t, result);
+          break;
+        }
+        u_before = u;
+        u = step.u;
+        result.fast_controls.push_back(t, u);
+        x = sim::rk4_steps(f, t, x, u, options_.integration_step_s, per_step);
+        result.end_time_s = t + options_.step_s;
+        if (progress_) progress_(result.end_time_s, desired_.duration_s());
+      } catch (const std::exception& e) {
+        record_model_failure(e, t, result);
         break;
       }
-      u_before = u;
-      u = step.u;
-      result.fast_controls.push_back(t, u);
-      x = sim::rk4_steps(f, t, x, u, options_.integration_step_s, per_step);
-      result.end_time_s = t + options_.step_s;
-      if (progress_) progress_(result.end_time_s, desired_.duration_s());
     }
     result.stats.slow.cpu_seconds = phase_seconds_now() - c0;
     result.stats.slow.rhs_evaluations = f.evaluations() + ceilings_.take_evaluations();

@@ -14,6 +14,7 @@
 
 #include "tss/inverse/attitude_filter.hpp"
 #include "tss/inverse/fast_problem.hpp"
+#include "tss/inverse/model_failure.hpp"
 #include "tss/inverse/power_limit.hpp"
 #include "tss/inverse/result.hpp"
 #include "tss/inverse/slow_problem.hpp"
@@ -75,6 +76,7 @@ class TssSolver {
     details.slow.reserve(intervals);
     result.fast_controls.reserve(static_cast<std::size_t>(intervals) * options_.fast_intervals + 1);
     x_end_ = x0;
+    computed_to_s_ = 0.0;
     if (options_.verification_reuses_fast_flight()) {
       result.flown.internal_size = model::internal_state_size_v<Model>;
       result.flown.reserve(static_cast<std::size_t>(intervals) * options_.fast_intervals *
@@ -169,37 +171,42 @@ class TssSolver {
       return record_slow_failure(sol, t0, result);
     };
 
-    SlowControl z_now;
-    if (intervals == 0 ||
-        !solve_interval(0, {core::position_I(x), core::velocity_I(x)}, z0, z_now)) {
-      result.stats.slow.rhs_evaluations = slow_f.evaluations() + ceilings_.take_evaluations();
-      return;
-    }
-    for (int i = 0; i < intervals; ++i) {
-      const double t0 = i * dt;
-      SlowControl z_next = z_now;
-      bool next_solved = false;
-      if (i + 1 < intervals) {
-        double c0 = phase_seconds_now();
-        slow_f.set_time(t0);
-        const SlowStart predicted =
-            slow.predict_end({core::position_I(x), core::velocity_I(x)}, z_now);
-        result.stats.slow.cpu_seconds += phase_seconds_now() - c0;
-        next_solved = solve_interval(i + 1, predicted, z_now, z_next);
+    // A model's exception ends the run where the controls have got to, the flight kept.
+    try {
+      SlowControl z_now;
+      if (intervals == 0 ||
+          !solve_interval(0, {core::position_I(x), core::velocity_I(x)}, z0, z_now)) {
+        result.stats.slow.rhs_evaluations = slow_f.evaluations() + ceilings_.take_evaluations();
+        return;
       }
-      if (next_solved) {
-        result.commands.push_node(0.5 * (z_now + z_next), (z_next - z_now) / dt);
-      } else {
-        // The last interval, or the next one failed (its failure is recorded): this interval
-        // is still flown, on a command that ends level, so that the results reach the failure.
-        result.commands.push_node(z_now, SlowControl::Zero());
+      for (int i = 0; i < intervals; ++i) {
+        const double t0 = i * dt;
+        SlowControl z_next = z_now;
+        bool next_solved = false;
+        if (i + 1 < intervals) {
+          double c0 = phase_seconds_now();
+          slow_f.set_time(t0);
+          const SlowStart predicted =
+              slow.predict_end({core::position_I(x), core::velocity_I(x)}, z_now);
+          result.stats.slow.cpu_seconds += phase_seconds_now() - c0;
+          next_solved = solve_interval(i + 1, predicted, z_now, z_next);
+        }
+        if (next_solved) {
+          result.commands.push_node(0.5 * (z_now + z_next), (z_next - z_now) / dt);
+        } else {
+          // The last interval, or the next one failed (its failure is recorded): this interval
+          // is still flown, on a command that ends level, so that the results reach the failure.
+          result.commands.push_node(z_now, SlowControl::Zero());
+        }
+        const double c0 = phase_seconds_now();
+        const bool fast_ok = fly_fast_intervals(fast, filter, t0, x, u_fast, result);
+        result.stats.fast.cpu_seconds += phase_seconds_now() - c0;
+        result.end_time_s = fast_ok ? t0 + dt : result.failure_time_s;
+        if (!fast_ok || (!next_solved && i + 1 < intervals)) break;
+        z_now = z_next;
       }
-      const double c0 = phase_seconds_now();
-      const bool fast_ok = fly_fast_intervals(fast, filter, t0, x, u_fast, result);
-      result.stats.fast.cpu_seconds += phase_seconds_now() - c0;
-      result.end_time_s = fast_ok ? t0 + dt : result.failure_time_s;
-      if (!fast_ok || (!next_solved && i + 1 < intervals)) break;
-      z_now = z_next;
+    } catch (const std::exception& e) {
+      record_model_failure(e, computed_to_s_, result);
     }
     result.stats.slow.rhs_evaluations = slow_f.evaluations() + ceilings_.take_evaluations();
     result.stats.fast.rhs_evaluations = fast_f.evaluations();
@@ -240,7 +247,13 @@ class TssSolver {
       const auto des0 = desired_.at(t0);
       const SlowStart start{des0.position, des0.velocity};
       slow_f.set_time(t0);
-      const SlowSolution sol = slow.solve(start, slow_target(t0, start), z_prev);
+      SlowSolution sol;
+      try {
+        sol = slow.solve(start, slow_target(t0, start), z_prev);
+      } catch (const std::exception& e) {  // the intervals solved before it are still flown
+        record_model_failure(e, t0, result);
+        break;
+      }
       result.stats.slow_evaluations += sol.iterations;
       result.tss()->slow.push_back(
           {t0, sol.z, sol.fast_controls_bar, sol.position_residual_m, sol.iterations});
@@ -267,11 +280,16 @@ class TssSolver {
     AttitudeFilter filter = make_filter(x0);
     State x = x0;
     core::Vector3<double> u_fast = fast_part(u0);
-    for (int i = 0; i < solved; ++i) {
-      if (!fly_fast_intervals(fast, filter, i * dt, x, u_fast, result, /*slow_from_ideal=*/true)) {
-        result.end_time_s = result.failure_time_s;
-        break;
+    try {
+      for (int i = 0; i < solved; ++i) {
+        if (!fly_fast_intervals(fast, filter, i * dt, x, u_fast, result,
+                                /*slow_from_ideal=*/true)) {
+          result.end_time_s = result.failure_time_s;
+          break;
+        }
       }
+    } catch (const std::exception& e) {
+      record_model_failure(e, computed_to_s_, result);
     }
     result.stats.fast.cpu_seconds = phase_seconds_now() - c0;
     result.stats.slow.rhs_evaluations = slow_f.evaluations();
@@ -328,6 +346,7 @@ class TssSolver {
       }
       x = fr.end_state;
       x_end_ = x;
+      computed_to_s_ = tk + h;
     }
     if (progress_) progress_(t0 + options_.slow_step_s, desired_.duration_s());
     return true;
@@ -392,6 +411,7 @@ class TssSolver {
   ProgressCallback progress_;
   const env::AirField* air_ = nullptr;
   State x_end_ = State::Zero();  // where the flown sub-intervals have got to
+  double computed_to_s_ = 0.0;   // how far the fast controls are computed
   SaturationLog saturations_;    // hold: the controls kept at their limits so far
   int held_slow_intervals_ = 0;  // hold: slow intervals the held problem solved so far
   // hold: the power's ceilings on each slow interval's collective.

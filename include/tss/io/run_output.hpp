@@ -30,11 +30,14 @@ RunTable run_table(const RunDescription& run);
 void write_csv(std::ostream& out, const RunTable& table);
 std::string report_json(const RunDescription& run);  // the JSON report, as written
 
-// Whether the run has rows to write: not for invalid input, a failed trim or an aborted run,
-// where nothing was flown (the command then writes no CSV and no report).
+// Whether the run has rows to write: not for invalid input, a failed trim or a run aborted
+// before its first sample, where nothing was flown (the command then writes no CSV and no
+// report); an aborted run with a flight is written up to the failure.
 inline bool was_flown(const inverse::InverseResult& r) {
-  return r.status != core::SolverStatus::kInvalidInput &&
-         r.status != core::SolverStatus::kTrimFailed && r.status != core::SolverStatus::kAborted;
+  if (r.status == core::SolverStatus::kInvalidInput || r.status == core::SolverStatus::kTrimFailed)
+    return false;
+  // Aborted: in the trim or before the first sample nothing was flown; later, up to the failure.
+  return r.status != core::SolverStatus::kAborted || !r.flown.time_s.empty();
 }
 
 // Throw std::runtime_error when the file cannot be written.

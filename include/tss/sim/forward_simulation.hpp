@@ -3,6 +3,7 @@
 // or CVODE sampled at the same step, behind one function.
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <memory>
 #include <string>
 
@@ -60,7 +61,13 @@ Trajectory simulate(const Model& model, const model::StateOf<Model>& x0, const H
         break;
       }
     } else {
-      x = rk4_step(f, t, x, uk, h);
+      try {  // a model's exception ends the flight here, the samples before it kept
+        x = rk4_step(f, t, x, uk, h);
+      } catch (const std::exception& e) {
+        out.ok = false;
+        out.message = "the model failed at t = " + std::to_string(t) + " s: " + e.what();
+        break;
+      }
     }
     if (!x.allFinite()) {
       out.ok = false;
