@@ -8,6 +8,7 @@
 #include "interrupt.hpp"
 #include "tss/io/input_error.hpp"
 #include "tss/io/solve_maneuver.hpp"
+#include "tss/models/function/plugin.hpp"
 
 namespace tss::python {
 
@@ -18,6 +19,17 @@ double thread_cpu_seconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+// In the Run's place of a flown Python model: its name and limits, and a derivative that says
+// it was let go. The Run (a Result's) would otherwise hold the Python model, which may hold its
+// Results, in a cycle Python's garbage collector cannot see (nothing after the solve calls it).
+io::ModelSource released(const std::string& name, const model::ControlLimits& limits) {
+  using State = core::StateVector<double, core::kRigidBodyStateSize>;
+  model::FunctionModel<core::kRigidBodyStateSize> stand_in(
+      name, limits, [name](const State&, const core::Control&) -> State {
+        throw std::logic_error("model " + name + " was let go after its solve");
+      });
+  return io::ModelSource{io::FunctionModelSource{std::move(stand_in)}};
 }
 }  // namespace
 
@@ -46,6 +58,7 @@ Run solve_maneuver(const std::string& yaml_text, const std::string& file_label,
   run.limits = flown.limits;
   run.result = std::move(flown.result);
   run.cpu_seconds = thread_cpu_seconds() - t0;
+  if (given_model) run.maneuver.model = released(run.model_name, run.limits);
   const auto status = run.result.status;
   if (status == core::SolverStatus::kInvalidInput) {
     throw std::invalid_argument("error: " + file_label + ": " + run.result.message);

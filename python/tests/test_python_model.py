@@ -310,6 +310,59 @@ def test_a_derivative_that_is_not_a_function_of_its_arguments_is_refused():
         tss_inverse.trim(Impure(), speed_mps=TRIM_SPEED)
 
 
+class Keeping(LinearBo105):
+    """The Bo-105 that keeps its own Results (a cycle: model -> Result -> the run)."""
+
+    def __init__(self):
+        super().__init__(TRIM_SPEED, MODEL_FILE)
+        self.results = []
+
+
+def test_a_python_model_and_its_results_are_freed_when_dropped():
+    import gc
+    import weakref
+    model = LinearBo105(TRIM_SPEED, MODEL_FILE)
+    kept = tss_inverse.solve(HOP, model=model)
+    model_ref = weakref.ref(model)
+    del model
+    gc.collect()
+    assert model_ref() is None, "the Result kept its model alive"
+    assert kept.ok and len(kept.time) == 961  # the Result works without it
+    refs = []
+    for _ in range(3):
+        keeping = Keeping()
+        keeping.results.append(tss_inverse.solve(HOP, model=keeping))
+        refs += [weakref.ref(keeping), weakref.ref(keeping.results[0])]
+        del keeping
+    gc.collect()
+    assert all(r() is None for r in refs), "a model and its Results were not collected"
+
+
+def test_the_documented_patterns_leave_no_nanobind_leak_report_at_exit(tmp_path):
+    import subprocess
+    script = tmp_path / "keep.py"
+    script.write_text(f"""
+import sys
+sys.path.insert(0, {str(ROOT / "examples" / "python_model")!r})
+import tss_inverse
+from linear_bo105 import LinearBo105
+
+class Own(LinearBo105):
+    def derivative(self, x, u):
+        return super().derivative(x, u)
+
+MODEL = Own({TRIM_SPEED}, {str(MODEL_FILE)!r})
+RESULT = tss_inverse.solve({str(HOP)!r}, model=MODEL)  # kept at module level
+MODEL.results = [RESULT]
+print(RESULT.status)
+""")
+    run = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                         timeout=300)
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.strip() == "ok"
+    assert "leaked" not in run.stderr, run.stderr
+
+
 def delattr_class(model, name):
     """Hides a class attribute from the instance (state_size is the class's)."""
     setattr(model, name, None)
