@@ -6,7 +6,10 @@
 // raised by Python when a thread pool's waiting thread sees such an exception (solve_many,
 // sweep), makes the other threads' Python models and every solve's progress callback throw it
 // too, until Python clears it once those threads are done.
+#include <nanobind/nanobind.h>
+
 #include <exception>
+#include <string>
 
 namespace tss::python {
 
@@ -21,5 +24,10 @@ bool interrupt_requested();
 inline void throw_if_interrupted() {
   if (interrupt_requested()) throw SolveInterrupted{};
 }
+
+// The Python exception being handled (GIL held) as a C++ one: a stop (KeyboardInterrupt,
+// SystemExit, MemoryError) as SolveInterrupted, anything else a std::runtime_error with `what`
+// and the exception's type and text (the run's `aborted` message).
+[[noreturn]] void rethrow_python_error(const nanobind::python_error& e, const std::string& what);
 
 }  // namespace tss::python

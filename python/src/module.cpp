@@ -70,11 +70,27 @@ auto with_python_model(const nb::object& model, F&& f) {
   return f(source);
 }
 
+// A Python progress callable (or None) as the solver's progress hook, called with the GIL as
+// (flown s, duration s); a stop raised in it stops the solve, anything else ends it aborted.
+// The handle is borrowed: the caller's argument outlives the solve.
+tss::inverse::ProgressCallback progress_hook(nb::handle progress) {
+  if (progress.is_none()) return {};
+  return [progress](double t_s, double duration_s) {
+    nb::gil_scoped_acquire gil;
+    try {
+      progress(t_s, duration_s);
+    } catch (const nb::python_error& e) {
+      tss::python::rethrow_python_error(e, "progress(t_s, duration_s)");
+    }
+  };
+}
+
 std::unique_ptr<Run> solve(const std::string& text, const std::string& label,
                            const std::string& base_directory,
-                           const std::vector<std::pair<std::string, std::string>>& overrides) {
-  return std::make_unique<Run>(
-      tss::python::solve_maneuver(text, label, base_directory, to_overrides(overrides)));
+                           const std::vector<std::pair<std::string, std::string>>& overrides,
+                           nb::handle progress) {
+  return std::make_unique<Run>(tss::python::solve_maneuver(
+      text, label, base_directory, to_overrides(overrides), nullptr, progress_hook(progress)));
 }
 
 // The agility boundary (io/agility.hpp) as JSON text; bad input is a ValueError as solve's.
@@ -88,6 +104,22 @@ std::string min_time_json(const std::string& text, const std::string& label,
   return input_errors_as_value_errors([&] {
     return tss::io::agility_json(tss::io::find_agility_boundary(text, label, base_directory,
                                                                 to_overrides(overrides), options));
+  });
+}
+
+// The same with a Python model flown instead of the file's (python_model.hpp).
+std::string min_time_json_with_model(
+    const std::string& text, const std::string& label, const std::string& base_directory,
+    const std::vector<std::pair<std::string, std::string>>& overrides, double relative_tolerance,
+    double max_factor, const nb::object& model) {
+  tss::io::AgilityOptions options;
+  options.relative_tolerance = relative_tolerance;
+  options.max_factor = max_factor;
+  return with_python_model(model, [&](const tss::io::ModelSource& source) {
+    return input_errors_as_value_errors([&] {
+      return tss::io::agility_json(tss::io::find_agility_boundary(
+          text, label, base_directory, to_overrides(overrides), options, &source));
+    });
   });
 }
 
@@ -132,10 +164,11 @@ std::pair<std::string, bool> analysis_json(const std::string& target, double spe
 // The same with a Python model (with_python_model above).
 std::unique_ptr<Run> solve_with_model(
     const std::string& text, const std::string& label, const std::string& base_directory,
-    const std::vector<std::pair<std::string, std::string>>& overrides, const nb::object& model) {
+    const std::vector<std::pair<std::string, std::string>>& overrides, const nb::object& model,
+    nb::handle progress) {
   return with_python_model(model, [&](const tss::io::ModelSource& source) {
-    return std::make_unique<Run>(
-        tss::python::solve_maneuver(text, label, base_directory, to_overrides(overrides), &source));
+    return std::make_unique<Run>(tss::python::solve_maneuver(
+        text, label, base_directory, to_overrides(overrides), &source, progress_hook(progress)));
   });
 }
 
@@ -369,7 +402,8 @@ NB_MODULE(_core, m) {
   m.def("set_data_directory", &tss::io::set_data_directory, nb::arg("directory"),
         "Where the shipped models are (the package's data/).");
   m.def("solve", &solve, nb::arg("text"), nb::arg("label"), nb::arg("base_directory"),
-        nb::arg("overrides"), nb::call_guard<nb::gil_scoped_release>(),
+        nb::arg("overrides"), nb::arg("progress") = nb::none(),
+        nb::call_guard<nb::gil_scoped_release>(),
         "Parse a maneuver (YAML text) with (key, YAML value) overrides and solve it.");
   m.def(
       "check",
@@ -384,6 +418,10 @@ NB_MODULE(_core, m) {
         nb::arg("base_directory"), nb::arg("overrides"), nb::arg("relative_tolerance"),
         nb::arg("max_factor"), nb::call_guard<nb::gil_scoped_release>(),
         "The agility boundary of an ADS-33 course as `tss_inverse mte --min-time --json`.");
+  m.def("min_time_json_with_model", &min_time_json_with_model, nb::arg("text"), nb::arg("label"),
+        nb::arg("base_directory"), nb::arg("overrides"), nb::arg("relative_tolerance"),
+        nb::arg("max_factor"), nb::arg("model"),
+        "min_time_json with a Python model flown instead of the file's.");
   m.def("trim_json", &trim_json, nb::arg("model"), nb::arg("speed_mps"), nb::arg("interpolate"),
         nb::arg("environment_yaml"), nb::call_guard<nb::gil_scoped_release>(),
         "The level-flight trim as `tss_inverse trim --json` prints it, and whether it converged");
@@ -392,6 +430,7 @@ NB_MODULE(_core, m) {
         "Poles and zeros at trim as `tss_inverse analyze --json` prints them, and convergence");
   m.def("solve_with_model", &solve_with_model, nb::arg("text"), nb::arg("label"),
         nb::arg("base_directory"), nb::arg("overrides"), nb::arg("model"),
+        nb::arg("progress") = nb::none(),
         "solve() flying a Python model (the package's checked adapter) instead of the file's.");
   m.def("check_with_model", &check_with_model, nb::arg("text"), nb::arg("label"),
         nb::arg("base_directory"), nb::arg("overrides"), nb::arg("model"),

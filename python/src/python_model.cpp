@@ -75,15 +75,16 @@ std::string exception_text(const nb::python_error& e) {
   return value.empty() ? type : type + ": " + value;
 }
 
-// The Python exception being handled as a C++ one: a stop (KeyboardInterrupt, SystemExit,
-// MemoryError) as SolveInterrupted, anything else a std::runtime_error with `what` and the
-// exception's type and text (the run's `aborted` message).
+}  // namespace
+
 [[noreturn]] void rethrow_python_error(const nb::python_error& e, const std::string& what) {
   if (e.matches(PyExc_KeyboardInterrupt) || e.matches(PyExc_SystemExit) ||
       e.matches(PyExc_MemoryError))
     throw SolveInterrupted{std::current_exception()};
   throw std::runtime_error(what + " raised " + exception_text(e));
 }
+
+namespace {
 
 // `result` as N doubles, or a std::runtime_error that says what came back instead. A float64
 // array is read as it is; anything else as NumPy sees it, real numbers only (no strings, no

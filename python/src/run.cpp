@@ -46,12 +46,16 @@ io::Maneuver parse_or_throw(const std::string& yaml_text, const std::string& fil
 
 Run solve_maneuver(const std::string& yaml_text, const std::string& file_label,
                    const std::string& base_directory, const std::vector<io::Override>& overrides,
-                   const io::ModelSource* given_model) {
+                   const io::ModelSource* given_model,
+                   const inverse::ProgressCallback& on_progress) {
   Run run;
   run.maneuver = parse_or_throw(yaml_text, file_label, base_directory, overrides, given_model);
   // A stop requested elsewhere (interrupt.hpp) ends this solve too, at its next slow interval
   // or step, whatever its model.
-  run.maneuver.solver.progress = [](double, double) { throw_if_interrupted(); };
+  run.maneuver.solver.progress = [on_progress](double t_s, double duration_s) {
+    throw_if_interrupted();
+    if (on_progress) on_progress(t_s, duration_s);
+  };
   const double t0 = thread_cpu_seconds();
   io::FlownManeuver flown = io::solve_maneuver(run.maneuver);
   run.model_name = std::move(flown.model_name);

@@ -27,9 +27,11 @@ struct Run {
 // Parses (with overrides) and solves, as the command does. Throws std::invalid_argument
 // ("error: FILE:LINE: ...", the command's words) for bad input.
 // given_model: a model to fly instead of the maneuver's (a Python model), or nullptr.
+// on_progress: called with (flown s, duration s) as the solve advances (or empty).
 Run solve_maneuver(const std::string& yaml_text, const std::string& file_label,
                    const std::string& base_directory, const std::vector<io::Override>& overrides,
-                   const io::ModelSource* given_model = nullptr);
+                   const io::ModelSource* given_model = nullptr,
+                   const inverse::ProgressCallback& on_progress = {});
 
 // Parses (with overrides) without solving: the same std::invalid_argument as solve_maneuver.
 io::Maneuver parse_or_throw(const std::string& yaml_text, const std::string& file_label,

@@ -95,6 +95,31 @@ def test_min_time_brackets_the_boundary():
         tss_inverse.min_time(ROOT / "data" / "maneuvers" / "hurdle_hop.yaml")
 
 
+def test_a_python_model_has_the_same_boundary_as_the_cpp_model_it_rewrites():
+    # The Python Bo-105 (examples/python_model, written from the data file) at the hover table
+    # against the same file's C++ model held at that table: the same search, flight by flight.
+    import sys
+    sys.path.insert(0, str(ROOT / "examples" / "python_model"))
+    from linear_bo105 import LinearBo105
+    model_file = ROOT / "data" / "models" / "bo105.yaml"
+    import yaml
+    course = yaml.safe_load(TURN.read_text())
+    course["model"] = {"file": str(model_file), "trim_speed": 0}
+    cpp = tss_inverse.min_time(course, tolerance=0.05)
+    python = tss_inverse.min_time(TURN, tolerance=0.05, model=LinearBo105(0.0, model_file))
+    assert python["status"] == cpp["status"] == "found"
+    assert len(python["flights"]) == len(cpp["flights"])
+    for p, c in zip(python["flights"], cpp["flights"]):
+        assert p["feasible"] == c["feasible"]
+        assert p["completion_time_s"] == pytest.approx(c["completion_time_s"], rel=1e-9)
+    assert python["infeasible"]["limit"]["control"] == cpp["infeasible"]["limit"]["control"]
+    study = tss_inverse.agility_study([TURN], [LinearBo105(0.0, model_file)], threads=1,
+                                      tolerance=0.05)
+    assert study["model"][0] == "MBB Bo-105 (Python)"
+    assert study["boundary_time_s"][0] == pytest.approx(cpp["feasible"]["completion_time_s"],
+                                                        rel=1e-9)
+
+
 def test_agility_study_on_threads_and_dask_agree():
     distributed = pytest.importorskip("dask.distributed")
     import dask

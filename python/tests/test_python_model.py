@@ -202,6 +202,16 @@ class Lagged(LinearBo105):
         return np.append(super().derivative(x[:12], u), (u[2] - x[12]) / self.TAU_S)
 
 
+def test_trim_reports_a_python_models_own_states():
+    # The lag's equilibrium is the collective it follows.
+    trim = tss_inverse.trim(Lagged(TRIM_SPEED, MODEL_FILE), speed_mps=TRIM_SPEED)
+    assert len(trim["internal_states"]) == 1
+    assert trim["internal_states"][0] == pytest.approx(trim["controls"]["delta_C"]["value"],
+                                                       abs=1e-9)
+    assert tss_inverse.trim(LinearBo105(TRIM_SPEED, MODEL_FILE), speed_mps=TRIM_SPEED)[
+        "internal_states"] == []
+
+
 def test_a_python_models_own_states_follow_the_rigid_body(bo105, flown):
     lagged = tss_inverse.solve(HOP, model=Lagged(TRIM_SPEED, MODEL_FILE))
     assert lagged.ok, lagged.message

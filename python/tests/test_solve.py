@@ -5,6 +5,7 @@ import json
 import os
 import re
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -276,3 +277,38 @@ def test_state_and_control_names_are_the_librarys(tmp_path):
     assert np.abs(speed - result.column("V")).max() < 1e-5
     for i, name in enumerate(tss_inverse.CONTROL_NAMES):
         assert np.abs(result.controls[:, i] - result.column(name)).max() == 0.0, name
+
+
+def test_progress_reports_the_flown_time_as_the_solve_advances(capsys):
+    seen = []
+    result = tss_inverse.solve(HOP, progress=lambda t, total: seen.append((t, total)))
+    assert result.ok
+    times = [t for t, _ in seen]
+    assert all(total == 30.0 for _, total in seen)
+    assert times == sorted(times) and times[-1] == pytest.approx(30.0)
+    assert len(seen) >= 30  # at least once per slow interval (0.5 s) or control step
+    tss_inverse.solve(HOP, progress=True)
+    assert "30.00/30.00 s" in capsys.readouterr().err
+    with pytest.raises(ValueError, match="progress: expected True, False or a callable"):
+        tss_inverse.solve(HOP, progress="yes")
+
+
+def test_a_stop_in_the_progress_callback_stops_the_solve():
+    def stop(t, total):
+        if t > 5.0:
+            raise KeyboardInterrupt
+    with pytest.raises(KeyboardInterrupt):
+        tss_inverse.solve(HOP, progress=stop)
+
+
+def test_the_compiled_modules_type_stubs_are_the_modules(tmp_path):
+    # python/tss_inverse/_core.pyi (with py.typed: the package is typed) is nanobind's stubgen
+    # of the built module; regenerated and compared, so a changed binding fails here until the
+    # stub is regenerated: .venv/bin/python -m nanobind.stubgen -m tss_inverse._core \
+    #     -o python/tss_inverse/_core.pyi
+    pytest.importorskip("nanobind.stubgen")
+    fresh = tmp_path / "_core.pyi"
+    subprocess.run([sys.executable, "-m", "nanobind.stubgen", "-m", "tss_inverse._core",
+                    "-o", str(fresh), "-q"], check=True)
+    assert fresh.read_text() == (ROOT / "python" / "tss_inverse" / "_core.pyi").read_text()
+    assert (ROOT / "python" / "tss_inverse" / "py.typed").exists()

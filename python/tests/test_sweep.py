@@ -12,6 +12,10 @@ import tss_inverse
 from conftest import HOP, ROOT
 from tss_inverse.sweep import case_row
 
+# The Python Bo-105's module, importable here and in the Dask workers this process starts
+# (they take its sys.path), which unpickle the model.
+sys.path.insert(0, str(ROOT / "examples" / "python_model"))
+
 # 8 heights x 6 hop durations = 48 cases, from easy hops to ones beyond the controls' limits
 # (every one a trajectory the 30 m/s speed can contain).
 GRID = {"trajectory.height": [5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0],
@@ -62,6 +66,16 @@ def test_dask_local_cluster_with_two_processes_gives_the_threads_table(threaded)
             distributed.Client(cluster, timeout="600s") as client:
         on_dask = tss_inverse.sweep(HOP, grid=GRID, client=client, chunk_size=5, progress=False)
         workers = client.run(lambda: __import__("os").getpid())
+        # 100 consecutive small sweeps of one Python model on the same client: each sweep's
+        # data under keys of its own, none lost to the one before (2 of about 75 failed with
+        # "lost dependencies" when sweeps shared content-hash keys).
+        from linear_bo105 import LinearBo105
+        model = LinearBo105(30.87, ROOT / "data" / "models" / "bo105.yaml")
+        short = {"trajectory.hop_duration": 3.0, "trajectory.duration": 4.5}
+        for _ in range(100):
+            small = tss_inverse.sweep(HOP, grid={"trajectory.height": [0.2, 0.4]}, overrides=short,
+                                      client=client, chunk_size=1, progress=False, model=model)
+            assert small["status"].tolist() == ["ok", "ok"]
     assert len(set(workers.values())) == 2
     pd.testing.assert_frame_equal(on_dask.drop(columns=MEASURED), threaded.drop(columns=MEASURED))
 

@@ -16,13 +16,14 @@ from __future__ import annotations
 import json
 import math
 import os
-from concurrent.futures import ThreadPoolExecutor
 from typing import Any, Mapping, Optional, Sequence
 
 import pandas as pd
 
 from . import _core
 from ._maneuver import ManeuverSource, ManeuverText, override_pairs
+from .python_model import adapter_of
+from .solving import stoppable_pool
 
 # The columns of agility_study's table.
 STUDY_COLUMNS = [
@@ -33,7 +34,8 @@ STUDY_COLUMNS = [
 
 
 def min_time(maneuver: ManeuverSource, overrides: Optional[Mapping[str, Any]] = None,
-             tolerance: float = 0.01, max_factor: float = 8.0, **keyword_overrides: Any) -> dict:
+             tolerance: float = 0.01, max_factor: float = 8.0, *, model: Any = None,
+             **keyword_overrides: Any) -> dict:
     """The agility boundary of an ADS-33 course, as `tss_inverse mte FILE --min-time --json`:
     the most aggressive version (shortest completion time; the slalom: highest speed) still
     flown to the end within every control limit and within the standard's adequate band of every
@@ -46,12 +48,24 @@ def min_time(maneuver: ManeuverSource, overrides: Optional[Mapping[str, Any]] = 
     "infeasible_throughout"), the feasible and infeasible points (completion_time_s, factor,
     values, limit: control, kind, time_s), every flight, and the MTE assessment at the
     boundary. Raises ValueError for bad input or a maneuver that is not an ads33_* course.
+    model: a model written in Python (as solve's) flown in every flight instead of the file's.
     """
     text = ManeuverText.of(maneuver)
     merged = dict(overrides or {})
     merged.update({k.replace("__", "."): v for k, v in keyword_overrides.items()})
-    return json.loads(_core.min_time_json(text.text, text.label, text.base_directory,
-                                          override_pairs(merged), tolerance, max_factor))
+    return _boundary(text, merged, tolerance, max_factor, model)
+
+
+def _boundary(text: ManeuverText, overrides: Mapping[str, Any], tolerance: float,
+              max_factor: float, model: Any = None) -> dict:
+    """The search's JSON as a dict, with the file's model or a Python model."""
+    pairs = override_pairs(overrides)
+    if model is None:
+        return json.loads(_core.min_time_json(text.text, text.label, text.base_directory, pairs,
+                                              tolerance, max_factor))
+    return json.loads(_core.min_time_json_with_model(text.text, text.label, text.base_directory,
+                                                     pairs, tolerance, max_factor,
+                                                     adapter_of(model)))
 
 
 def _study_row(mte: str, model: str, boundary: dict) -> dict[str, Any]:
@@ -78,19 +92,23 @@ def _study_row(mte: str, model: str, boundary: dict) -> dict[str, Any]:
 
 def _one_boundary(case: tuple) -> dict[str, Any]:
     text, model, overrides, tolerance, max_factor = case
-    merged = {**overrides, "model.builtin": model}
-    boundary = json.loads(_core.min_time_json(text.text, text.label, text.base_directory,
-                                              override_pairs(merged), tolerance, max_factor))
+    if isinstance(model, str):  # a built-in name
+        boundary = _boundary(text, {**overrides, "model.builtin": model}, tolerance, max_factor)
+        name = model
+    else:  # a Python model
+        boundary = _boundary(text, overrides, tolerance, max_factor, model)
+        name = adapter_of(model).name
     mte = (boundary.get("assessment") or {}).get("mte") or text.label
-    return _study_row(mte, model, boundary)
+    return _study_row(mte, name, boundary)
 
 
-def agility_study(maneuvers: Sequence[ManeuverSource], models: Sequence[str], client: Any = None,
+def agility_study(maneuvers: Sequence[ManeuverSource], models: Sequence[Any], client: Any = None,
                   threads: Optional[int] = None, tolerance: float = 0.02,
                   max_factor: float = 8.0,
                   overrides: Optional[Mapping[str, Any]] = None) -> pd.DataFrame:
     """The agility boundary of every maneuver (ads33_* courses: paths or dicts, with
-    `overrides`) on every model (model.builtin names), one search per task: on the Dask
+    `overrides`) on every model (model.builtin names, or models written in Python as solve's
+    `model`, sent to Dask's workers by pickling), one search per task: on the Dask
     `client`'s workers when given, else on `threads` local threads (default: one per core).
 
     Returns a DataFrame, a row per (maneuver, model) in that order, with STUDY_COLUMNS: the
@@ -107,6 +125,6 @@ def agility_study(maneuvers: Sequence[ManeuverSource], models: Sequence[str], cl
         workers = threads if threads is not None else (os.cpu_count() or 1)
         if workers < 1:
             raise ValueError(f"threads: must be at least 1, got {workers}")
-        with ThreadPoolExecutor(max_workers=workers) as pool:
+        with stoppable_pool(workers) as pool:
             rows = list(pool.map(_one_boundary, cases))
     return pd.DataFrame(rows, columns=STUDY_COLUMNS + ["search"])

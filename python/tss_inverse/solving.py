@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 import contextlib
+import sys
 from concurrent.futures import ThreadPoolExecutor
-from typing import Any, Iterable, Iterator, Mapping, Optional
+from typing import Any, Callable, Iterable, Iterator, Mapping, Optional
 
 from . import _core
 from ._maneuver import ManeuverSource, ManeuverText, override_pairs
@@ -34,7 +35,7 @@ def stoppable_pool(workers: int) -> Iterator[ThreadPoolExecutor]:
 
 
 def solve(maneuver: ManeuverSource, overrides: Optional[Mapping[str, Any]] = None, *,
-          model: Any = None, **keyword_overrides: Any) -> Result:
+          model: Any = None, progress: Any = None, **keyword_overrides: Any) -> Result:
     """Inverse simulation of a maneuver, as `tss_inverse MANEUVER.yaml` runs it.
 
     maneuver: a path to a maneuver YAML, or a dict of the same shape (docs/maneuver-format.md).
@@ -48,6 +49,9 @@ def solve(maneuver: ManeuverSource, overrides: Optional[Mapping[str, Any]] = Non
         "aborted" and the Python exception's message, with the flight up to the failure;
         KeyboardInterrupt, SystemExit and MemoryError raised by it leave solve() as raised.
 
+    progress: True shows a bar of the flown seconds on stderr (tqdm), a callable(t_s,
+        duration_s) is called as the solve advances (each slow interval or step); default none.
+
     Returns a Result whatever the run's outcome (status "saturated", "diverged", ...). Raises
     ValueError for bad input: the command's message ("error: FILE:LINE: field: ...") or, for a
     bad override, "error: FILE:0: override KEY=VALUE: ...".
@@ -55,15 +59,50 @@ def solve(maneuver: ManeuverSource, overrides: Optional[Mapping[str, Any]] = Non
     text = ManeuverText.of(maneuver)
     merged = dict(overrides or {})
     merged.update({k.replace("__", "."): v for k, v in keyword_overrides.items()})
-    return _solve_text(text, merged, None if model is None else adapter_of(model))
+    adapter = None if model is None else adapter_of(model)
+    with progress_hook(progress) as hook:
+        return Result(solve_text(text, merged, adapter, hook))
 
 
-def solve_text(text: ManeuverText, overrides: Mapping[str, Any], model: Any = None) -> "_core.Run":
-    """The core's run of a maneuver text, with the file's model or a checked Python model."""
+def solve_text(text: ManeuverText, overrides: Mapping[str, Any], model: Any = None,
+               progress: Optional[Callable[[float, float], None]] = None) -> "_core.Run":
+    """The core's run of a maneuver text, with the file's model or a checked Python model;
+    progress(t_s, duration_s) called as the solve advances."""
     pairs = override_pairs(overrides)
     if model is None:
-        return _core.solve(text.text, text.label, text.base_directory, pairs)
-    return _core.solve_with_model(text.text, text.label, text.base_directory, pairs, model)
+        return _core.solve(text.text, text.label, text.base_directory, pairs, progress)
+    return _core.solve_with_model(text.text, text.label, text.base_directory, pairs, model,
+                                  progress)
+
+
+@contextlib.contextmanager
+def progress_hook(progress: Any) -> Iterator[Optional[Callable[[float, float], None]]]:
+    """solve()'s progress argument as the core's hook: None or False, none; True, a tqdm bar of
+    the flown seconds on stderr; a callable(t_s, duration_s), itself."""
+    if progress is None or progress is False:
+        yield None
+    elif progress is True:
+        from tqdm import tqdm
+        bars = []  # made at the first call, when the duration is known
+
+        def update(t_s: float, duration_s: float) -> None:
+            if not bars:
+                bars.append(tqdm(total=duration_s, unit="s", desc="solve", file=sys.stderr,
+                                 bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.2f}/{total:.2f}"
+                                            " s [{elapsed}<{remaining}]"))
+            bars[0].n = t_s
+            bars[0].refresh()
+
+        try:
+            yield update
+        finally:
+            if bars:
+                bars[0].close()
+    elif callable(progress):
+        yield progress
+    else:
+        raise ValueError(f"progress: expected True, False or a callable(t_s, duration_s), "
+                         f"got {progress!r}")
 
 
 def check_text(text: ManeuverText, overrides: Mapping[str, Any], model: Any = None) -> None:

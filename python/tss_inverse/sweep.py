@@ -214,9 +214,12 @@ def _run_on_dask(client: Any, text: ManeuverText, chunks: list, rows: dict,
                  advance: Callable[[int], None], model: Any = None) -> None:
     from dask.distributed import as_completed as dask_completed
 
-    base = client.scatter(text, broadcast=True)
+    # Each sweep's data under keys of its own (hash=False): with Dask's default content-hash
+    # keys, two sweeps of the same maneuver share one key, and the first one releasing it can
+    # race the next one's use of it ("lost dependencies").
+    base = client.scatter(text, broadcast=True, hash=False)
     # The user's model itself travels (each worker checks it again): it must pickle.
-    shipped = None if model is None else client.scatter(model, broadcast=True)
+    shipped = None if model is None else client.scatter(model, broadcast=True, hash=False)
     futures = client.map(solve_chunk, [base] * len(chunks), chunks, [shipped] * len(chunks),
                          pure=False)
     for future in dask_completed(futures):

@@ -21,7 +21,8 @@ struct Search {
   const std::string& base_directory;
   const std::vector<Override>& overrides;
   const trajectory::TrajectoryKind* kind = nullptr;
-  trajectory::KindValues values;  // the file's (with its overrides)
+  trajectory::KindValues values;           // the file's (with its overrides)
+  const ModelSource* given_model = nullptr;  // flown instead of the file's (a Python model)
 };
 
 std::string exact_text(double v) {
@@ -44,7 +45,7 @@ AgilityPoint fly_at(const Search& s, double factor, mte::MteAssessment* assessme
     p.values.emplace_back(key, v);
     o.push_back({"trajectory." + key, exact_text(v)});
   }
-  const Maneuver m = parse_maneuver(s.text, s.label, s.base_directory, o);
+  const Maneuver m = parse_maneuver(s.text, s.label, s.base_directory, o, s.given_model);
   const FlownManeuver flown = solve_maneuver(m);
   const RunDescription run{&m, flown.model_name, &flown.limits, &flown.result, 0.0};
   const auto a = assess_mte(run);
@@ -103,17 +104,19 @@ const char* to_string(AgilityBoundary::Status s) {
 AgilityBoundary find_agility_boundary(const std::string& yaml_text, const std::string& file_label,
                                       const std::string& base_directory,
                                       const std::vector<Override>& overrides,
-                                      const AgilityOptions& options) {
+                                      const AgilityOptions& options,
+                                      const ModelSource* given_model) {
   if (const std::string why = options.problem(); !why.empty()) {
     throw InputError(file_label, 0, "agility search: " + why);
   }
-  const Maneuver m = parse_maneuver(yaml_text, file_label, base_directory, overrides);
+  const Maneuver m = parse_maneuver(yaml_text, file_label, base_directory, overrides, given_model);
   if (!m.mte) {
     throw InputError(file_label, 0,
                      "agility search: trajectory.kind is not a mission task element (the ads33_* "
                      "kinds are)");
   }
-  Search s{yaml_text, file_label, base_directory, overrides, m.mte->kind, m.mte->course_values};
+  Search s{yaml_text,   file_label,           base_directory, overrides,
+           m.mte->kind, m.mte->course_values, given_model};
   AgilityBoundary b;
   mte::MteAssessment at_feasible, scratch;
   auto fly = [&](double factor) {

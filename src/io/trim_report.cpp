@@ -91,6 +91,10 @@ JsonReport trim_json(const Model& m, double speed_mps, const env::Environment& e
     }
     j["controls"][std::string(core::kControlNames[i])] = c;
   }
+  // The model's own states after the 12 rigid-body ones (rotor, inflow, lags), as trimmed.
+  j["internal_states"] = nlohmann::json::array();
+  for (int i = core::kRigidBodyStateSize; i < Model::kStateSize; ++i)
+    j["internal_states"].push_back(t.state(i));
   for (int i = 0; i < poles.size(); ++i) j["poles"].push_back({poles(i).real(), poles(i).imag()});
   if (converged) add_trim_details(m, t.state, t.control, air, j);
   if (air) j["environment"] = air_json(*air);

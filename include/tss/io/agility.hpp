@@ -52,10 +52,12 @@ const char* to_string(AgilityBoundary::Status s);
 
 // The maneuver (YAML text as parse_maneuver reads it, with overrides) must be an ADS-33
 // course; throws InputError when it is not or the text is bad.
+// given_model: flown instead of the file's model (a Python model), or nullptr.
 AgilityBoundary find_agility_boundary(const std::string& yaml_text, const std::string& file_label,
                                       const std::string& base_directory,
                                       const std::vector<Override>& overrides,
-                                      const AgilityOptions& options = {});
+                                      const AgilityOptions& options = {},
+                                      const ModelSource* given_model = nullptr);
 AgilityBoundary find_agility_boundary(const std::string& path,
                                       const std::vector<Override>& overrides,
                                       const AgilityOptions& options = {});

@@ -171,7 +171,9 @@ BasicTrimResult<Model::kStateSize> trim(const Model& model, const TrimRequest& r
     }
   } else {
     result.message = "trim did not converge (" + std::string(core::to_string(result.status)) +
-                     "): residual " + std::to_string(result.residual_norm);
+                     "): residual " + std::to_string(result.residual_norm) +
+                     " (from the model's initial_trim_guess, or level attitude and mid-range "
+                     "controls for a model without one: a start nearer the trim may converge)";
   }
   return result;
 }
