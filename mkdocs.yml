@@ -9,6 +9,13 @@ strict: true
 theme: readthedocs
 exclude_docs: |
   api/**/*.md
+# The Python API page from the package's docstrings (read statically by griffe: no import).
+plugins:
+  - search
+  - mkdocstrings:
+      handlers:
+        python:
+          paths: [python]
 validation:
   omitted_files: warn
   absolute_links: warn
@@ -25,6 +32,7 @@ nav:
   - "Predicted handling qualities: bandwidth, phase delay, heave": hq.md
   - "The air: atmosphere, wind, ground effect": environment.md
   - "Models you bring: Python": python-models.md
+  - Python API: python-api.md
   - "JSBSim's AH-1S (optional)": jsbsim.md
   - Benchmarks and timing: benchmarks.md
   - Tests: testing.md
