@@ -15,7 +15,7 @@ COURSES = ["hover", "hovering_turn", "pirouette", "vertical", "lateral_repositio
 MODELS = ["bo105", "bo105_nonlinear", "lynx", "lynx_nonlinear", "puma", "puma_nonlinear"]
 
 
-def cell(result: tuple) -> str:
+def cell(result: tss_inverse.Result) -> str:
     r = result
     if r.ok:
         return f"{r.report['max_position_error_m']:.2f}"
