@@ -241,6 +241,22 @@ TEST(Cli, TableTrajectoryFliesEndToEnd) {
 
 // The environment through the command: a trim in the steady air of a file's environment
 // section, a run whose CSV carries the air it flew through, and a located error.
+TEST(Cli, NumericOptionsOutOfRangeSayWhatIsWanted) {
+  // CLI11's own checks printed "Value 0 not in range 0.000000 to 1.79...e308".
+  const CommandRun zero = run("trim --model bo105 --duration 0", "range_duration");
+  EXPECT_NE(zero.exit_code, 0);
+  EXPECT_NE(zero.output.find("--duration: must be a number > 0, got 0"), std::string::npos)
+      << zero.output;
+  EXPECT_EQ(zero.output.find("179769"), std::string::npos) << zero.output;
+  const CommandRun negative = run("hq bo105 --speed-kt -5", "range_speed");
+  EXPECT_NE(negative.exit_code, 0);
+  EXPECT_NE(negative.output.find("--speed-kt: must be a number >= 0, got -5"), std::string::npos)
+      << negative.output;
+  const CommandRun help = run("trim --help", "range_help");
+  EXPECT_NE(help.output.find("ground speed, m/s (the airspeed in calm air"), std::string::npos)
+      << help.output;
+}
+
 TEST(Cli, TrimAndRunInAnEnvironment) {
   const std::string examples = tss_test::data_dir() + "/../examples/environment/";
   const CommandRun calm = run("trim --model bo105_nonlinear --speed 0 --json", "env_trim_calm");

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "number_checks.hpp"
 #include "tss/analysis/linear_analysis.hpp"
 #include "tss/core/units.hpp"
 #include "tss/io/trim_report.hpp"
@@ -37,8 +38,9 @@ int analyze_command(int argc, char** argv) {
   app.add_option("model_or_maneuver", target, "built-in model name, model file or maneuver file")
       ->required();
   app.add_option("--speed", speed_mps,
-                 "airspeed, m/s (default: the maneuver's initial speed, or 60 kt)")
-      ->check(CLI::NonNegativeNumber);
+                 "ground speed, m/s (the airspeed in calm air; default: the maneuver's initial "
+                 "speed, or 60 kt)")
+      ->check(non_negative());
   app.add_flag("--heading", heading,
                "outputs (R_N, R_E, R_D, psi) instead of (R_N, R_E, R_D, beta)");
   app.add_flag("--json", json, "machine-readable output");

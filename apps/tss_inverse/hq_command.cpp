@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "exit_codes.hpp"
+#include "number_checks.hpp"
 #include "tss/core/units.hpp"
 #include "tss/io/hq_report.hpp"
 #include "tss/io/response_type_file.hpp"
@@ -83,19 +84,19 @@ int hq_command(int argc, char** argv) {
   double sweep_duration_s = 120.0;
   app.add_option("model", model, "built-in model name or model file")->required();
   auto* speed = app.add_option("--speed", speed_mps, "ground speed, m/s (default 0: hover)")
-                    ->check(CLI::NonNegativeNumber);
+                    ->check(non_negative());
   app.add_option("--speed-kt", speed_kt, "ground speed, knots")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative())
       ->excludes(speed);
   app.add_option("--response-type", response_type_file,
                  "a YAML file with a response_type section: the command model per axis");
   app.add_option("--equivalent-delay", delay_s,
                  "delay of actuators and rotor added to every axis, s (default 0, or the "
                  "response-type file's)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative());
   app.add_option("--search-floor", floor_rad_s,
                  "lowest frequency searched for phase crossings, rad/s (default 0.01)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   app.add_option("--environment", environment_file,
                  "trim in the steady air of this YAML file's environment section");
   app.add_option("--boundaries", boundaries_file,
@@ -104,7 +105,7 @@ int hq_command(int argc, char** argv) {
                "also identify each axis's response from a simulated frequency sweep of the "
                "model and compare it with the linearisation's");
   app.add_option("--sweep-duration", sweep_duration_s, "the sweep's length, s (default 120)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   app.add_flag("--json", json, "machine-readable output");
   try {
     app.parse(argc, argv);

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "number_checks.hpp"
 #include "tss/core/units.hpp"
 #include "tss/environment/air_field.hpp"
 #include "tss/io/trim_report.hpp"
@@ -105,10 +106,11 @@ int trim_command(int argc, char** argv) {
   bool interpolate = false;
   app.add_option("--model", model_name, "built-in model: " + io::builtin_model_list());
   app.add_option("--model-file", model_file, "model file, linear or nonlinear (overrides --model)");
-  app.add_option("--speed", s.speed_mps, "airspeed, m/s (default 60 kt)")
-      ->check(CLI::NonNegativeNumber);
+  app.add_option("--speed", s.speed_mps,
+                 "ground speed, m/s (the airspeed in calm air; default 60 kt)")
+      ->check(non_negative());
   app.add_option("--duration", s.duration_s, "open-loop flight time, s")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   app.add_flag("--interpolate", interpolate,
                "linear models: interpolate the tables instead of the nearest speed");
   app.add_flag("--json", s.json, "machine-readable output");
