@@ -288,6 +288,18 @@ TEST(Cli, TrimAndRunInAnEnvironment) {
   EXPECT_NE(error.output.find("tss_cli_bad_environment.yaml:2: environment.altitude_m"),
             std::string::npos)
       << error.output;
+  // An environment the model refuses (the linear Bo-105 at altitude) is an error at the file's
+  // section, by trim, analyze and hq alike: it said "environment:0:" (issue 39).
+  const fs::path at_altitude = fs::temp_directory_path() / "tss_cli_high_environment.yaml";
+  std::ofstream(at_altitude) << "name: high\nenvironment:\n  altitude_m: 1000\n";
+  for (const std::string command : {"trim --model bo105", "analyze bo105", "hq bo105"}) {
+    const CommandRun refused =
+        run(command + " --environment '" + at_altitude.string() + "'", "env_high");
+    EXPECT_EQ(refused.exit_code, 2) << command;
+    EXPECT_NE(refused.output.find("tss_cli_high_environment.yaml:3: environment: a linear model"),
+              std::string::npos)
+        << command << ": " << refused.output;
+  }
 }
 
 // Power through the command: a bob-up that runs out of power stops with exit 3 and says so in

@@ -135,6 +135,41 @@ TEST(FunctionModel, FliesAsTheTypeItWraps) {
   EXPECT_EQ(through_functions.stats.rhs_total(), direct.stats.rhs_total());
 }
 
+TEST(FunctionModel, GivenTheAirItFliesAWindAsTheModelItWraps) {
+  const auto m = bo105();
+  const model::FunctionModel<12> calm_only(
+      "calm", m.limits(), [m](const auto& x, const auto& u) { return m.derivative(x, u); },
+      [m](double speed_mps) { return m.initial_trim_guess(speed_mps); });
+  const model::FunctionModel<12> seeing(
+      "in air", m.limits(), [m](const auto& x, const auto& u) { return m.derivative(x, u); },
+      [m](double speed_mps) { return m.initial_trim_guess(speed_mps); },
+      [m](const auto& x, const auto& u, const env::LocalAir& air) {
+        return m.derivative(x, u, air);
+      });
+  inverse::SolveOptions options;
+  options.environment.wind.steady.speed_mps = 5.0;
+  options.environment.wind.steady.from_rad = core::deg_to_rad(45.0);
+  EXPECT_TRUE(calm_only.environment_problem(options.environment).has_value());
+  EXPECT_FALSE(seeing.environment_problem(options.environment).has_value());
+  const auto refused = inverse::solve(calm_only, hop(), kZeroSideslip, options);
+  EXPECT_EQ(refused.status, core::SolverStatus::kInvalidInput);
+  // The same arithmetic as the typed model's own derivative(x, u, air): the same flight.
+  const auto typed = inverse::solve(m, hop(), kZeroSideslip, options);
+  const auto functions = inverse::solve(seeing, hop(), kZeroSideslip, options);
+  ASSERT_TRUE(typed.ok()) << typed.message;
+  ASSERT_TRUE(functions.ok()) << functions.message;
+  ASSERT_EQ(functions.flown.control.size(), typed.flown.control.size());
+  for (std::size_t k = 0; k < typed.flown.control.size(); ++k)
+    EXPECT_LT((functions.flown.control[k] - typed.flown.control[k]).cwiseAbs().maxCoeff(), 1e-12);
+  // And the wind is in it: the calm flight's lateral cyclic is another.
+  const auto calm = inverse::solve(seeing, hop(), kZeroSideslip, {});
+  double largest = 0.0;
+  for (std::size_t k = 0; k < calm.flown.control.size() && k < typed.flown.control.size(); ++k)
+    largest = std::max(largest, std::abs(calm.flown.control[k](core::kDeltaA) -
+                                         typed.flown.control[k](core::kDeltaA)));
+  EXPECT_GT(largest, 1e-3);
+}
+
 TEST(FunctionModel, AFailureAnywhereIsAnAbortedRunWithTheMessage) {
   // 10 calls: in the initial trim; 5000: in the TSS slow problem (inside NLopt's SLSQP) or in
   // LO's steps.

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "number_checks.hpp"
 #include "tss/analysis/linear_analysis.hpp"
@@ -54,9 +55,12 @@ int analyze_command(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 1;
   }
   try {
-    const env::Environment environment =
-        environment_file.empty() ? env::Environment{} : io::load_environment_file(environment_file);
-    const io::JsonReport report = io::analysis_report(target, speed_mps, heading, environment);
+    std::optional<io::EnvironmentFile> file;
+    if (!environment_file.empty()) file = io::read_environment_file(environment_file);
+    const io::JsonReport report = io::located_at_file(file ? &*file : nullptr, [&] {
+      return io::analysis_report(target, speed_mps, heading,
+                                 file ? file->environment : env::Environment{});
+    });
     if (json) {
       std::printf("%s\n", report.json.c_str());
       return report.converged ? 0 : 3;

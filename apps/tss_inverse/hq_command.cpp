@@ -3,12 +3,14 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "exit_codes.hpp"
 #include "number_checks.hpp"
 #include "tss/core/units.hpp"
 #include "tss/io/hq_report.hpp"
 #include "tss/io/response_type_file.hpp"
+#include "tss/io/trim_report.hpp"
 
 namespace tss::app {
 
@@ -122,15 +124,17 @@ int hq_command(int argc, char** argv) {
     if (delay_s >= 0.0) options.equivalent_delay_s = delay_s;
     if (floor_rad_s > 0.0) options.bandwidth.search_floor_rad_s = floor_rad_s;
     if (speed_kt >= 0.0) speed_mps = core::knots_to_mps(speed_kt);
-    const env::Environment environment =
-        environment_file.empty() ? env::Environment{} : io::load_environment_file(environment_file);
+    std::optional<io::EnvironmentFile> file;
+    if (!environment_file.empty()) file = io::read_environment_file(environment_file);
     std::optional<hq::SweepOptions> sweep_options;
     if (sweep) {
       sweep_options.emplace();
       sweep_options->duration_s = sweep_duration_s;
     }
-    const io::JsonReport report =
-        io::hq_report(model, speed_mps, options, environment, sweep_options, boundaries_file);
+    const io::JsonReport report = io::located_at_file(file ? &*file : nullptr, [&] {
+      return io::hq_report(model, speed_mps, options, file ? file->environment : env::Environment{},
+                           sweep_options, boundaries_file);
+    });
     if (json) {
       std::printf("%s\n", report.json.c_str());
       return report.converged ? kOk : kInverseFailed;

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "number_checks.hpp"
 #include "tss/core/units.hpp"
@@ -128,8 +129,12 @@ int trim_command(int argc, char** argv) {
         io::load_named_model(model_file.empty() ? model_name : model_file);
     const auto selection =
         interpolate ? model::ConditionSelection::kInterpolate : model::ConditionSelection::kNearest;
-    if (!environment_file.empty()) s.environment = io::load_environment_file(environment_file);
-    const io::JsonReport report = io::trim_report(source, s.speed_mps, selection, s.environment);
+    std::optional<io::EnvironmentFile> file;
+    if (!environment_file.empty()) file = io::read_environment_file(environment_file);
+    if (file) s.environment = file->environment;
+    const io::JsonReport report = io::located_at_file(file ? &*file : nullptr, [&] {
+      return io::trim_report(source, s.speed_mps, selection, s.environment);
+    });
     if (s.json) {
       std::printf("%s\n", report.json.c_str());
       return report.converged ? 0 : 3;

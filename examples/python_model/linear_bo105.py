@@ -97,8 +97,12 @@ class LinearBo105:
         """Trim starts from the table's own trim."""
         return {"phi_rad": self.phi_e, "theta_rad": self.theta_e, "controls": list(self.u_e)}
 
-    def derivative(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+    def derivative(self, x: np.ndarray, u: np.ndarray, air=None) -> np.ndarray:
+        """dx/dt; air (tss_inverse.Air): in a wind the tables see the velocity relative to the
+        air. They are sea-level derivatives: this model ignores the air's density."""
         V_I, omega = x[0:3], x[3:6]
+        if air is not None:
+            V_I = V_I - np.asarray(air.wind_ned_mps)
         phi, theta, psi = x[6:9]
         R = dcm_ib(phi, theta, psi)
         deviation = np.concatenate([R.T @ V_I - self.v_e, omega])
@@ -112,7 +116,7 @@ class LinearBo105:
         x_dot[6] = p + (sf * q + cf * r) * st / ct
         x_dot[7] = cf * q - sf * r
         x_dot[8] = (sf * q + cf * r) / ct
-        x_dot[9:12] = V_I
+        x_dot[9:12] = x[0:3]  # over the ground
         return x_dot
 
     def _angular_acceleration(self, omega: np.ndarray, moment: np.ndarray) -> np.ndarray:

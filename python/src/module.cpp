@@ -16,9 +16,11 @@
 #include <utility>
 
 #include "interrupt.hpp"
+#include "numpy_copy.hpp"
 #include "python_model.hpp"
 #include "run.hpp"
 #include "tss/core/state.hpp"
+#include "tss/environment/local_air.hpp"
 #include "tss/inverse/summary.hpp"
 #include "tss/io/agility.hpp"
 #include "tss/io/hq_report.hpp"
@@ -458,6 +460,35 @@ NB_MODULE(_core, m) {
   m.def("cpp_solve_seconds", &cpp_solve_seconds, nb::arg("text"), nb::arg("label"),
         nb::arg("base_directory"), nb::arg("repetitions"), nb::call_guard<nb::gil_scoped_release>(),
         "Wall time of `repetitions` parses and solves in C++ alone (benchmark reference).");
+
+  // The air a Python model's derivative(x, u, air) receives (environment/local_air.hpp).
+  nb::class_<tss::env::LocalAir>(m, "Air",
+                                 "The air at the aircraft, given to derivative(x, u, air).")
+      .def_prop_ro("density_kgpm3", [](const tss::env::LocalAir& a) { return a.air.density_kgpm3; })
+      .def_prop_ro("density_ratio", [](const tss::env::LocalAir& a) { return a.air.density_ratio; },
+                   "rho / rho_0, rho_0 ISA's sea-level density")
+      .def_prop_ro("temperature_K", [](const tss::env::LocalAir& a) { return a.air.temperature_K; })
+      .def_prop_ro("pressure_Pa", [](const tss::env::LocalAir& a) { return a.air.pressure_Pa; })
+      .def_prop_ro("speed_of_sound_mps",
+                   [](const tss::env::LocalAir& a) { return a.air.speed_of_sound_mps; })
+      .def_prop_ro("wind_ned_mps",
+                   [](const tss::env::LocalAir& a) {
+                     return tss::python::numpy_copy(a.wind_I_mps);
+                   },
+                   nb::rv_policy::move,  // a new array of its own, not a view into the Air
+                   "the air's velocity over the ground at the c.g., north-east-down")
+      .def_prop_ro("height_above_ground_m",
+                   [](const tss::env::LocalAir& a) { return a.height_above_ground_m; },
+                   "of the c.g. (inf without a ground)")
+      .def_prop_ro("ground_effect", [](const tss::env::LocalAir& a) { return a.ground_effect; },
+                   "whether the model may apply its ground effect")
+      .def("__repr__", [](const tss::env::LocalAir& a) {
+        std::ostringstream text;
+        text << "Air(density_kgpm3=" << a.air.density_kgpm3 << ", wind_ned_mps=["
+             << a.wind_I_mps.x() << ", " << a.wind_I_mps.y() << ", " << a.wind_I_mps.z()
+             << "], height_above_ground_m=" << a.height_above_ground_m << ")";
+        return text.str();
+      });
 
   nb::class_<Run>(m, "Run")
       .def_prop_ro("ok", [](const Run& r) { return r.result.ok(); })

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "interrupt.hpp"
+#include "numpy_copy.hpp"
 #include "tss/core/number_text.hpp"
 #include "tss/models/function/plugin.hpp"
 
@@ -31,34 +32,23 @@ bool interrupt_requested() { return interrupt_flag; }
 
 namespace {
 
-// A Python callable the model's copies share: the solvers copy models without the GIL, so
-// they copy this shared pointer, never the Python reference; the last copy takes the GIL to
-// let go of the callable.
-class SharedCallable {
+// A Python object (a callable, the calm air) the model's copies share: the solvers copy models
+// without the GIL, so they copy this shared pointer, never the Python reference; the last copy
+// takes the GIL to let go of the object.
+class SharedObject {
  public:
-  explicit SharedCallable(nb::object f) : f_(std::move(f)) {}
-  ~SharedCallable() {
+  explicit SharedObject(nb::object f) : f_(std::move(f)) {}
+  ~SharedObject() {
     nb::gil_scoped_acquire gil;
     f_ = nb::object();
   }
-  SharedCallable(const SharedCallable&) = delete;
-  SharedCallable& operator=(const SharedCallable&) = delete;
+  SharedObject(const SharedObject&) = delete;
+  SharedObject& operator=(const SharedObject&) = delete;
   const nb::object& get() const { return f_; }
 
  private:
   nb::object f_;
 };
-
-using Array1 = nb::ndarray<nb::numpy, double, nb::ndim<1>>;
-
-// A new NumPy array holding a copy of v (the user's function may keep or change it).
-template <typename Vector>
-nb::object to_numpy(const Vector& v) {
-  auto* data = new double[static_cast<std::size_t>(v.size())];
-  for (int i = 0; i < v.size(); ++i) data[i] = v(i);
-  nb::capsule owner(data, [](void* p) noexcept { delete[] static_cast<double*>(p); });
-  return nb::cast(Array1(data, {static_cast<std::size_t>(v.size())}, owner));
-}
 
 // "ValueError: the message" of the exception being handled.
 std::string exception_text(const nb::python_error& e) {
@@ -160,26 +150,50 @@ model::FunctionModel<N> make_model(const nb::object& adapter) {
   // The adapter checked it is "rad" or "normalised".
   if (nb::cast<std::string>(adapter.attr("control_unit")) == "normalised")
     limits.unit = model::ControlUnit::kNormalised;
-  auto derivative = std::make_shared<SharedCallable>(adapter.attr("derivative"));
-  const std::string what = "model " + name + ": derivative(x, u)";
+  auto derivative = std::make_shared<SharedObject>(adapter.attr("derivative"));
+  // derivative(x, u) or, for a model that sees the environment, derivative(x, u, air): the
+  // adapter read the signature. Such a model's calm derivative is its call in calm air.
+  const bool sees_air = nb::cast<bool>(adapter.attr("derivative_sees_air"));
+  const std::string what =
+      "model " + name + (sees_air ? ": derivative(x, u, air)" : ": derivative(x, u)");
   auto unchecked = std::make_shared<std::atomic<bool>>(true);  // purity not yet checked
-  auto derivative_function = [derivative, what, unchecked](const core::StateVector<double, N>& x,
-                                                           const core::Control& u) {
+  // Calm air's Python object made once: a flight without an environment passes it to every
+  // call (a flight in one makes each call's air).
+  const auto calm_air =
+      sees_air ? std::make_shared<SharedObject>(nb::cast(env::LocalAir{})) : nullptr;
+  // air: the air at the aircraft, or nullptr for calm air.
+  auto call = [derivative, what, unchecked, calm_air](const core::StateVector<double, N>& x,
+                                                      const core::Control& u,
+                                                      const env::LocalAir* air) {
     nb::gil_scoped_acquire gil;
     throw_if_interrupted();  // another thread's model was stopped: this one stops too
     try {
-      const auto x_dot = state_of<N>(derivative->get()(to_numpy(x), to_numpy(u)), what);
-      if (unchecked->exchange(false))
-        check_repeatable<N>(x_dot, state_of<N>(derivative->get()(to_numpy(x), to_numpy(u)), what));
+      const nb::object air_object =
+          !calm_air ? nb::object() : air ? nb::cast(*air) : calm_air->get();
+      const auto once = [&] {
+        return air_object.is_valid()
+                   ? derivative->get()(numpy_copy(x), numpy_copy(u), air_object)
+                   : derivative->get()(numpy_copy(x), numpy_copy(u));
+      };
+      const auto x_dot = state_of<N>(once(), what);
+      if (unchecked->load(std::memory_order_relaxed) && unchecked->exchange(false))
+        check_repeatable<N>(x_dot, state_of<N>(once(), what));
       return x_dot;
     } catch (const nb::python_error& e) {
       rethrow_python_error(e, what);
     }
   };
+  auto derivative_function = [call](const core::StateVector<double, N>& x,
+                                    const core::Control& u) { return call(x, u, nullptr); };
+  typename model::FunctionModel<N>::AirDerivativeFunction air_function;
+  if (sees_air) {
+    air_function = [call](const core::StateVector<double, N>& x, const core::Control& u,
+                          const env::LocalAir& air) { return call(x, u, &air); };
+  }
   typename model::FunctionModel<N>::TrimGuessFunction guess_function;
   const nb::object guess_attr = adapter.attr("initial_trim_guess");
   if (!guess_attr.is_none()) {
-    auto guess = std::make_shared<SharedCallable>(guess_attr);
+    auto guess = std::make_shared<SharedObject>(guess_attr);
     const std::string guess_what = "model " + name + ": initial_trim_guess(speed_mps)";
     // The adapter returns (phi_rad, theta_rad, [4 controls], [state_size - 12 internal]).
     guess_function = [guess, guess_what](double speed_mps) {
@@ -200,7 +214,7 @@ model::FunctionModel<N> make_model(const nb::object& adapter) {
     };
   }
   return model::FunctionModel<N>(name, limits, std::move(derivative_function),
-                                 std::move(guess_function));
+                                 std::move(guess_function), std::move(air_function));
 }
 
 // The compiled size N..kLargest that equals `size`.

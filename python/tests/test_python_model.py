@@ -39,7 +39,7 @@ def test_the_python_bo105_flies_the_cpp_models_csv(flown):
     assert len(a) == len(b) == 961  # 30 s at the 1/32 s integration step
     # Two implementations in different floating-point order, through iterative solvers that
     # stop at their tolerances: the same numbers to 1e-5 in the CSV's units (m, deg, deg/s);
-    # measured: 7.8e-7 at most (q_deg_s), examples/python_model/fly_hurdle_hop.py.
+    # measured: 9.3e-7 at most (q_deg_s), examples/python_model/fly_hurdle_hop.py.
     for column in b.columns:
         if column == "cpu_seconds":
             continue
@@ -378,9 +378,76 @@ def delattr_class(model, name):
     setattr(model, name, None)
 
 
-def test_a_python_model_in_wind_is_refused_at_the_environment(bo105):
+class CalmOnly(LinearBo105):
+    """derivative(x, u): a model that does not see the air."""
+
+    def derivative(self, x, u):
+        return super().derivative(x, u)
+
+
+def test_a_python_model_without_the_air_argument_is_refused_in_wind():
     with pytest.raises(ValueError, match="does not see the environment"):
-        tss_inverse.solve(HOP, {"environment.wind.speed_mps": 5}, model=bo105)
+        tss_inverse.solve(HOP, {"environment.wind.speed_mps": 5},
+                          model=CalmOnly(TRIM_SPEED, MODEL_FILE))
+
+
+WIND = {"environment.wind.speed_mps": 5.0, "environment.wind.from_deg": 45.0}
+
+
+def test_a_python_model_with_the_air_argument_flies_the_wind_as_the_cpp_model_does(bo105):
+    # The example's derivative(x, u, air) subtracts air.wind_ned_mps from the velocity, as the
+    # C++ linear model does in a wind: the two fly the windy hop alike, as they do the calm one.
+    python_run = tss_inverse.solve(HOP, WIND, model=bo105)
+    cpp_run = tss_inverse.solve(HOP, WIND)
+    calm = tss_inverse.solve(HOP, model=bo105)
+    assert python_run.ok and cpp_run.ok, (python_run.message, cpp_run.message)
+    a, b = python_run.to_dataframe(), cpp_run.to_dataframe()
+    for column in b.columns:
+        if column != "cpu_seconds":
+            assert np.max(np.abs(a[column] - b[column])) < 1e-5, column
+    # And the wind reached the model: 5 m/s moves the controls by far more than 1e-5 rad
+    # (measured: 6.6e-3 rad).
+    still = calm.to_dataframe()
+    assert max(np.max(np.abs(a[c] - still[c])) for c in tss_inverse.CONTROL_NAMES) > 1e-3
+
+
+class Recording(LinearBo105):
+    """Keeps the air of its first call (the trim at the path's start)."""
+
+    def __init__(self):
+        super().__init__(TRIM_SPEED, MODEL_FILE)
+        self.first_air = None
+
+    def derivative(self, x, u, air):
+        if self.first_air is None:
+            self.first_air = air
+        return super().derivative(x, u, air)
+
+
+def test_the_air_a_python_model_receives():
+    calm = Recording()
+    tss_inverse.trim(calm, speed_mps=TRIM_SPEED)
+    air = calm.first_air
+    assert isinstance(air, tss_inverse.Air)
+    assert air.density_kgpm3 == pytest.approx(1.225, abs=1e-6)  # ISA sea level
+    assert air.density_ratio == pytest.approx(1.0)
+    assert list(air.wind_ned_mps) == [0.0, 0.0, 0.0]
+    assert math.isinf(air.height_above_ground_m)
+
+    windy = Recording()
+    tss_inverse.trim(windy, speed_mps=TRIM_SPEED, environment={
+        "altitude_m": 2000.0, "wind": {"speed_mps": 5.0, "from_deg": 90.0},
+        "ground_altitude_m": 1970.0})
+    air = windy.first_air
+    # ISA at 2000 m, from its definition: T = 288.15 - 0.0065 h, rho = rho_0 (T/T_0)^4.2559.
+    temperature = 288.15 - 0.0065 * 2000.0
+    assert air.temperature_K == pytest.approx(temperature, abs=1e-9)
+    assert air.density_kgpm3 == pytest.approx(1.225 * (temperature / 288.15) ** 4.25588,
+                                              rel=1e-4)
+    assert air.density_ratio == pytest.approx(air.density_kgpm3 / 1.225, rel=1e-4)
+    # A wind from the east blows west: -5 m/s east.
+    assert air.wind_ned_mps == pytest.approx([0.0, -5.0, 0.0], abs=1e-12)
+    assert air.height_above_ground_m == pytest.approx(30.0)
 
 
 def test_every_derivative_the_report_counts_is_a_call_of_the_python_function():

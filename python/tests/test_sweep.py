@@ -123,6 +123,23 @@ def test_command_line_sweep_writes_csv_and_parquet(tmp_path):
     assert done.returncode == 2 and "trajectory.heigth" in done.stderr
 
 
+@pytest.mark.parametrize("text, words", [
+    ("grid:\n  trajectory.height: [10]\n  trajectory.height: [20]\n",
+     ":4: trajectory.height: given twice (first at line 3)"),
+    ("grid: {trajectory.height: [10]}\n---\ngrid: {trajectory.height: [20]}\n",
+     "expected a single document"),
+])
+def test_a_sweep_file_gives_each_key_once_in_one_document(tmp_path, text, words):
+    sweep_file = tmp_path / "sweep.yaml"
+    sweep_file.write_text(f"maneuver: {HOP}\n" + text)
+    done = subprocess.run([sys.executable, "-m", "tss_inverse", "sweep", str(sweep_file),
+                           "-o", str(tmp_path / "t.csv")], capture_output=True, text=True,
+                          check=False)
+    assert done.returncode == 2, done.stderr
+    assert words in done.stderr, done.stderr
+    assert not (tmp_path / "t.csv").exists()
+
+
 def test_cases_the_format_refuses_can_be_rows():
     grid = {"trajectory.height": [10.0, 60.0], "trajectory.hop_duration": [4.0, 18.0]}
     with pytest.raises(ValueError, match="sweep case 2 .*trajectory.speed"):
@@ -160,3 +177,69 @@ def test_the_limit_kind_comes_from_the_result_field_not_the_message():
     reworded = Reworded()
     row = case_row(reworded)
     assert row["saturated_control"] == "delta_A" and row["saturation_limit"] == "rate"
+
+
+class Interrupting:
+    """The Python Bo-105 that, on its `AT`-th derivative call counted over every copy, sends the
+    main thread a SIGINT (what Ctrl-C does to a script waiting on a Dask sweep), or raises
+    `RAISES` inside the model (on the worker). Class attributes: a copy shipped to an in-process
+    worker counts in the same place."""
+
+    AT = 0
+    RAISES = None
+    calls = 0
+
+    def __init__(self):
+        from linear_bo105 import LinearBo105
+        self.inner = LinearBo105(30.87, ROOT / "data" / "models" / "bo105.yaml")
+        self.state_size, self.control_limits = 12, self.inner.control_limits
+        self.initial_trim_guess = self.inner.initial_trim_guess
+
+    def derivative(self, x, u):
+        Interrupting.calls += 1
+        if Interrupting.calls == Interrupting.AT:
+            if Interrupting.RAISES is None:
+                import signal
+                import threading
+                signal.pthread_kill(threading.main_thread().ident, signal.SIGINT)
+            else:
+                raise Interrupting.RAISES("stop here")
+        return self.inner.derivative(x, u)
+
+
+SHORT_HOP = {"trajectory.hop_duration": 3.0, "trajectory.duration": 4.5}
+
+
+@pytest.mark.parametrize("raises", [None, KeyboardInterrupt, SystemExit])
+def test_a_stop_cancels_the_rest_of_a_dask_sweep(raises):
+    # Ctrl-C while the client waits (a SIGINT to the main thread), or a stop raised by the model
+    # on a worker: the sweep raises it, the chunks not started are cancelled and the running one
+    # stops at its next case (20 cases in chunks of 5 on one worker thread).
+    distributed = pytest.importorskip("dask.distributed")
+    grid = {"trajectory.height": [0.1 + 0.01 * i for i in range(20)]}
+    Interrupting.AT, Interrupting.RAISES, Interrupting.calls = 0, None, 0
+    tss_inverse.solve(HOP, {**SHORT_HOP, "trajectory.height": 0.2}, model=Interrupting())
+    per_case = Interrupting.calls  # about the same for every case of the grid
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=False,
+                                  dashboard_address=None) as cluster, \
+            distributed.Client(cluster) as client:
+        # The first case runs here, then the Dask part: stopped in its second case.
+        Interrupting.AT, Interrupting.RAISES = int(2.5 * per_case), raises
+        Interrupting.calls = 0
+        with pytest.raises(raises or KeyboardInterrupt):
+            tss_inverse.sweep(HOP, grid=grid, overrides=SHORT_HOP, client=client, chunk_size=5,
+                              progress=False, model=Interrupting())
+        for _ in range(10000):  # until the worker is idle (bounded, not timed)
+            if not any(client.processing().values()):
+                break
+            __import__("time").sleep(0.01)
+        assert not any(client.processing().values())
+        # The case running at the stop finished, perhaps one more that started before the stop
+        # reached the worker: far from the grid's 20.
+        assert Interrupting.calls < Interrupting.AT + 2.5 * per_case
+        # The client works on: the next sweep is whole.
+        Interrupting.AT = 0
+        again = tss_inverse.sweep(HOP, grid={"trajectory.height": [0.2, 0.4]},
+                                  overrides=SHORT_HOP, client=client, progress=False,
+                                  model=Interrupting())
+        assert again["status"].tolist() == ["ok", "ok"]

@@ -15,6 +15,7 @@ The solves run in the C++ library (the command's own code) with the GIL released
 """
 
 from . import _core
+from ._core import Air
 from ._paths import DATA_DIR
 from .commands import CommandFailed, analyze, hq, trim
 from .kinds import KindParameter, TrajectoryKind, trajectory_kinds
@@ -27,7 +28,7 @@ from .sweep import sweep
 _core.set_data_directory(str(DATA_DIR))
 
 __all__ = [
-    "CONTROL_NAMES", "CommandFailed", "DATA_DIR", "KindParameter", "Result", "STATE_NAMES",
+    "Air", "CONTROL_NAMES", "CommandFailed", "DATA_DIR", "KindParameter", "Result", "STATE_NAMES",
     "TrajectoryKind", "agility_study", "analyze", "hq", "min_time", "solve", "solve_many", "sweep",
     "trajectory_kinds", "trim",
 ]

@@ -41,11 +41,27 @@ def _values(key: str, spec: Any) -> list[Any]:
     raise SweepFileError(f"grid.{key}: expected a list or {{start, stop, num}}")
 
 
+class _OneValuePerKey(yaml.SafeLoader):
+    """PyYAML keeps the last of a key given twice; a sweep file, as every file the project
+    reads, must give each key once (a second YAML document is already an error)."""
+
+    def construct_mapping(self, node: Any, deep: bool = False) -> Any:
+        first: dict[Any, int] = {}
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=True)
+            line = key_node.start_mark.line + 1
+            if key in first:
+                raise SweepFileError(f"{self.name}:{line}: {key}: given twice (first at line "
+                                     f"{first[key]}): a key may appear once")
+            first[key] = line
+        return super().construct_mapping(node, deep=deep)
+
+
 def load_sweep_file(path: str) -> dict[str, Any]:
     """The sweep() arguments a sweep file gives."""
     try:
         with open(path, encoding="utf-8") as f:
-            spec = yaml.safe_load(f)
+            spec = yaml.load(f, Loader=_OneValuePerKey)
     except OSError as e:
         raise SweepFileError(f"{path}: cannot read: {e.strerror}") from None
     except yaml.YAMLError as e:

@@ -92,6 +92,39 @@ def cpp_solve_seconds(text: str, label: str, base_directory: str, repetitions: i
     Wall time of `repetitions` parses and solves in C++ alone (benchmark reference).
     """
 
+class Air:
+    """The air at the aircraft, given to derivative(x, u, air)."""
+
+    @property
+    def density_kgpm3(self) -> float: ...
+
+    @property
+    def density_ratio(self) -> float:
+        """rho / rho_0, rho_0 ISA's sea-level density"""
+
+    @property
+    def temperature_K(self) -> float: ...
+
+    @property
+    def pressure_Pa(self) -> float: ...
+
+    @property
+    def speed_of_sound_mps(self) -> float: ...
+
+    @property
+    def wind_ned_mps(self) -> object:
+        """the air's velocity over the ground at the c.g., north-east-down"""
+
+    @property
+    def height_above_ground_m(self) -> float:
+        """of the c.g. (inf without a ground)"""
+
+    @property
+    def ground_effect(self) -> bool:
+        """whether the model may apply its ground effect"""
+
+    def __repr__(self) -> str: ...
+
 class Run:
     @property
     def ok(self) -> bool: ...

@@ -23,6 +23,7 @@ import pandas as pd
 from . import _core
 from ._maneuver import ManeuverSource, ManeuverText, override_pairs
 from .python_model import adapter_of
+from .dask_tasks import each_result, stoppable_run, stoppable_task
 from .solving import stoppable_pool
 
 # The columns of agility_study's table.
@@ -119,8 +120,13 @@ def agility_study(maneuvers: Sequence[ManeuverSource], models: Sequence[Any], cl
     """
     texts = [ManeuverText.of(m) for m in maneuvers]
     cases = [(t, m, dict(overrides or {}), tolerance, max_factor) for t in texts for m in models]
-    if client is not None:
-        rows = client.gather(client.map(_one_boundary, cases, pure=False))
+    if client is not None:  # Ctrl-C or a model's stop: the searches not started cancelled
+        with stoppable_run(client) as run:
+            futures = run.watch(client.map(stoppable_task, [_one_boundary] * len(cases), cases,
+                                           pure=False))
+            rows = [None] * len(cases)
+            for i, row in each_result(futures):
+                rows[i] = row
     else:
         workers = threads if threads is not None else (os.cpu_count() or 1)
         if workers < 1:

@@ -25,8 +25,14 @@ and optionally
 
 The attributes are checked once, here, with errors that name them; derivative() must return
 real numbers (no strings, no complex values) and be a pure function of (x, u): its first call
-is made twice and two different answers are a ValueError out of the solve. The model sees calm ISA
-sea-level air only (it has no air argument): a maneuver with an environment is refused.
+is made twice and two different answers are a ValueError out of the solve.
+
+A model whose derivative takes a third argument, derivative(x, u, air), sees the environment: air
+(tss_inverse.Air) is the air at the aircraft, with density_kgpm3, density_ratio, temperature_K,
+pressure_Pa, speed_of_sound_mps, wind_ned_mps (the air's velocity over the ground, north-east-
+down), height_above_ground_m (inf without a ground) and ground_effect (whether the model may apply
+its own); in calm air it is ISA sea level with no wind and no ground. derivative(x, u) sees calm
+ISA sea-level air only: a maneuver with an environment is refused for it.
 Whatever derivative() does wrong when called, raise, return the wrong number of values or a
 NaN, ends the run as status "aborted" with the message (the Python exception's type and text),
 never a crash; trim() and analyze() raise CommandFailed with that status and message.
@@ -34,6 +40,7 @@ never a crash; trim() and analyze() raise CommandFailed with that status and mes
 
 from __future__ import annotations
 
+import inspect
 import math
 from typing import Any, Callable, Mapping, Optional
 
@@ -103,6 +110,7 @@ class ModelAdapter:
         if not callable(derivative):
             _fail("derivative", "missing: derivative(x, u) returning dx/dt")
         self.derivative: Callable = derivative
+        self.derivative_sees_air = _takes_air(derivative)
 
         limits = _per_control("control_limits", getattr(model, "control_limits", None), True)
         self.control_min, self.control_max = [], []
@@ -152,6 +160,23 @@ class ModelAdapter:
                                        f"(state_size - 12), got {len(internal)}")
         return (_number(f"{field}.phi_rad", guess.get("phi_rad", 0.0)),
                 _number(f"{field}.theta_rad", guess.get("theta_rad", 0.0)), controls, internal)
+
+
+def _takes_air(derivative: Callable) -> bool:
+    """Whether derivative is derivative(x, u, air): a third positional parameter. A signature
+    that cannot be read (a builtin) or *args alone is taken as derivative(x, u)."""
+    try:
+        parameters = list(inspect.signature(derivative).parameters.values())
+    except (TypeError, ValueError):
+        return False
+    kinds = (inspect.Parameter.POSITIONAL_ONLY, inspect.Parameter.POSITIONAL_OR_KEYWORD)
+    positional = [p for p in parameters if p.kind in kinds]
+    required = [p for p in positional if p.default is inspect.Parameter.empty]
+    varargs = any(p.kind == inspect.Parameter.VAR_POSITIONAL for p in parameters)
+    if len(required) > 3 or (len(positional) < 2 and not varargs):
+        _fail("derivative", f"expected derivative(x, u) or derivative(x, u, air), got "
+                            f"derivative{inspect.signature(derivative)}")
+    return len(positional) >= 3
 
 
 def adapter_of(model: Any) -> ModelAdapter:

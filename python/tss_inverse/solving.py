@@ -34,6 +34,12 @@ def stoppable_pool(workers: int) -> Iterator[ThreadPoolExecutor]:
         _core.clear_interrupt()
 
 
+def stop_exception(outcome: tuple[str, str, str]) -> BaseException:
+    """The exception a Dask task reported as ("stopped", type name, text) (dask_tasks.py)."""
+    kinds = {kind.__name__: kind for kind in STOP_EXCEPTIONS}
+    return kinds.get(outcome[1], KeyboardInterrupt)(outcome[2])
+
+
 def solve(maneuver: ManeuverSource, overrides: Optional[Mapping[str, Any]] = None, *,
           model: Any = None, progress: Any = None, **keyword_overrides: Any) -> Result:
     """Inverse simulation of a maneuver, as `tss_inverse MANEUVER.yaml` runs it.

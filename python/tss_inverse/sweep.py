@@ -17,6 +17,7 @@ from . import _core
 from ._maneuver import ManeuverSource, ManeuverText, override_pairs
 from .python_model import adapter_of
 from .result import Result
+from .dask_tasks import StopSignal, each_result, stoppable_run, stoppable_task
 from .solving import check_text, solve_text, stoppable_pool
 
 # A Dask task should last seconds, so that scheduling (milliseconds per task) stays small.
@@ -75,12 +76,16 @@ def case_row(result: Result) -> dict[str, Any]:
 
 
 def solve_chunk(base: ManeuverText, chunk: list[tuple[int, dict[str, Any]]],
-                model: Any = None) -> list[tuple[int, dict]]:
+                model: Any = None, stop_name: Optional[str] = None) -> list[tuple[int, dict]]:
     """Runs a chunk of (index, overrides) cases where it is called (a Dask worker, a thread);
-    a case is a row whatever its outcome. model: a Python model (or its adapter), or None."""
+    a case is a row whatever its outcome. model: a Python model (or its adapter), or None.
+    stop_name: a Dask run's stop Event (dask_tasks.py), looked at before each case."""
     adapter = None if model is None else adapter_of(model)
+    stop = StopSignal(stop_name)
     rows = []
     for index, overrides in chunk:
+        if stop.requested():
+            break
         rows.append((index, case_row(Result(solve_text(base, overrides, adapter)))))
     return rows
 
@@ -127,6 +132,9 @@ def sweep(base: ManeuverSource, grid: Optional[Mapping[str, Sequence[Any]]] = No
         cases go to its workers in chunks of chunk_size (default: about TARGET_TASK_SECONDS
         of work each, from the time of the first case, and at least four chunks per worker).
         Without a client, local threads (default: one per core) run the chunks.
+        Ctrl-C, or KeyboardInterrupt / SystemExit / MemoryError raised by a model, stops the
+        sweep and is raised: local threads stop at their next step, Dask chunks not started
+        are cancelled and running ones stop at their next case.
 
     Every case's overrides are checked before anything is solved: bad input (an unknown key,
     a wrong type, a value out of range) raises ValueError naming the case and the key. With
@@ -212,17 +220,16 @@ def _worker_count(client: Any, threads: Optional[int]) -> int:
 
 def _run_on_dask(client: Any, text: ManeuverText, chunks: list, rows: dict,
                  advance: Callable[[int], None], model: Any = None) -> None:
-    from dask.distributed import as_completed as dask_completed
-
     # Each sweep's data under keys of its own (hash=False): with Dask's default content-hash
     # keys, two sweeps of the same maneuver share one key, and the first one releasing it can
     # race the next one's use of it ("lost dependencies").
     base = client.scatter(text, broadcast=True, hash=False)
     # The user's model itself travels (each worker checks it again): it must pickle.
     shipped = None if model is None else client.scatter(model, broadcast=True, hash=False)
-    futures = client.map(solve_chunk, [base] * len(chunks), chunks, [shipped] * len(chunks),
-                         pure=False)
-    for future in dask_completed(futures):
-        done = future.result()
-        rows.update(done)
-        advance(len(done))
+    n = len(chunks)
+    with stoppable_run(client) as run:  # Ctrl-C or a model's stop: the rest cancelled
+        futures = run.watch(client.map(stoppable_task, [solve_chunk] * n, [base] * n, chunks,
+                                       [shipped] * n, [run.stop_name] * n, pure=False))
+        for _, done in each_result(futures):
+            rows.update(done)
+            advance(len(done))

@@ -1,10 +1,13 @@
 // The environment section's keys, read into env::Environment, and its check located.
 #include "environment_section.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 
 #include "tss/core/units.hpp"
+#include "tss/inverse/run_air.hpp"
 
 namespace tss::io::detail {
 namespace {
@@ -163,6 +166,33 @@ void read_environment_section(const FieldReader& r, const YAML::Node& section,
   if (section["wind"]) read_wind(r, section["wind"], e.wind);
   if (const auto problem = e.problem())
     r.fail(node_at_path(section, problem->field), "environment." + problem->text());
+}
+
+void check_environment_along_path(const FieldReader& r, const YAML::Node& section,
+                                  const env::Environment& e,
+                                  const trajectory::DesiredTrajectory& desired) {
+  if (!section) return;
+  if (e.has_ground()) {
+    // Every 0.01 s and the end: a path dipping under the ground for less than that is not seen.
+    const double T = desired.duration_s();
+    const int n = std::max(1, static_cast<int>(std::ceil(T / 0.01)));
+    for (int k = 0; k <= n; ++k) {
+      const double t = T * k / n;
+      const double h = e.height_above_ground_m(desired.at(t).position(2));
+      if (h < 0.0) {
+        r.fail(section["ground_altitude_m"],
+               "environment.ground_altitude_m: the desired path goes under the ground at t = " +
+                   number_text(t) + " s (its c.g. " + number_text(-h) +
+                   " m below it): move the ground or the path");
+      }
+    }
+  }
+  if (e.wind.turbulence) {
+    // The turbulence's defaults come from the path (inverse/run_air.hpp), so their problems are
+    // found with it; the record this builds is a few thousand samples.
+    const auto run = inverse::air_for_run(e, desired);
+    if (!run.problem.empty()) r.fail(section["wind"]["turbulence"], run.problem);
+  }
 }
 
 }  // namespace tss::io::detail

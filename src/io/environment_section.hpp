@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "tss/environment/environment.hpp"
+#include "tss/trajectory/desired_trajectory.hpp"
 #include "yaml_fields.hpp"
 
 namespace tss::io::detail {
@@ -13,5 +14,13 @@ namespace tss::io::detail {
 // it; an InputError at the offending key otherwise.
 void read_environment_section(const FieldReader& r, const YAML::Node& section,
                               env::Environment& environment);
+
+// The rules over the whole flight, once the path is known: the desired path's c.g. never under
+// the ground (the first time it is, and how far), and what the turbulence takes from the path
+// (its height above the ground, its mean airspeed) within the model's range. An InputError at
+// the key that makes them fail.
+void check_environment_along_path(const FieldReader& r, const YAML::Node& section,
+                                  const env::Environment& environment,
+                                  const trajectory::DesiredTrajectory& desired);
 
 }  // namespace tss::io::detail

@@ -9,6 +9,7 @@
 #include "tss/environment/air_field.hpp"
 #include "tss/io/hq_levels_file.hpp"
 #include "tss/io/input_error.hpp"
+#include "tss/io/trim_report.hpp"
 #include "hq_sweep.hpp"
 #include "tss/models/compiled_models.hpp"  // the trim analysis compiled once
 
@@ -123,7 +124,7 @@ JsonReport hq_report(const ModelSource& source, double speed_mps,
     std::visit(
         [&](const auto& m) {
           if (const auto problem = model::environment_problem(m, environment))
-            throw InputError("environment", 0,
+            throw InputError(kUnlocatedEnvironment, 0,
                              "environment: " + *problem + " (model " + m.name() + ")");
         },
         any);

@@ -380,6 +380,8 @@ Maneuver parse_maneuver_document(const YAML::Node& root, const std::string& file
     }
   }
   detail::read_environment_section(c.r, root["environment"], m.solver.environment);
+  detail::check_environment_along_path(c.r, root["environment"], m.solver.environment,
+                                       *m.trajectory);
   detail::read_solver_section(c.r, root["solver"], m.solver);
   detail::check_solver_options(c.r, root, m.solver, duration);
   const std::string trim_speed_problem = m.model.trim_speed_problem(

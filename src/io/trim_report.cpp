@@ -36,7 +36,8 @@ template <typename Model>
 std::optional<env::LocalAir> trim_air(const Model& m, const env::Environment& e) {
   if (e.is_calm_standard()) return std::nullopt;
   if (const auto problem = model::environment_problem(m, e))
-    throw InputError("environment", 0, "environment: " + *problem + " (model " + m.name() + ")");
+    throw InputError(kUnlocatedEnvironment, 0,
+                     "environment: " + *problem + " (model " + m.name() + ")");
   return env::steady_air_at(e, core::Vector3<double>::Zero());
 }
 
@@ -136,19 +137,30 @@ JsonReport trim_report(const ModelSource& source, double speed_mps,
                     make_any_model(source, table_speed_mps(speed_mps, environment), selection));
 }
 
-env::Environment parse_environment(const std::string& yaml_text, const std::string& file_label) {
+namespace {
+EnvironmentFile parse_environment_file(const std::string& yaml_text,
+                                       const std::string& file_label) {
   return detail::with_yaml_errors_located(file_label, [&] {
     const YAML::Node root = detail::load_document(yaml_text, file_label);
     const detail::FieldReader r{file_label};
     if (!root["environment"]) r.fail(root, "no environment section in the file");
-    env::Environment e;
-    detail::read_environment_section(r, root["environment"], e);
-    return e;
+    EnvironmentFile file{{}, file_label, detail::line_of(root["environment"])};
+    detail::read_environment_section(r, root["environment"], file.environment);
+    return file;
   });
+}
+}  // namespace
+
+env::Environment parse_environment(const std::string& yaml_text, const std::string& file_label) {
+  return parse_environment_file(yaml_text, file_label).environment;
+}
+
+EnvironmentFile read_environment_file(const std::string& path) {
+  return parse_environment_file(read_text_file(path, "environment file"), path);
 }
 
 env::Environment load_environment_file(const std::string& path) {
-  return parse_environment(read_text_file(path, "environment file"), path);
+  return read_environment_file(path).environment;
 }
 
 namespace {

@@ -3,10 +3,12 @@
 // io::InputError with the file, line and dotted field name.
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tss/core/number_text.hpp"
@@ -24,17 +26,76 @@ inline int line_of(const YAML::Node& node) {
   return node.Mark().line >= 0 ? node.Mark().line + 1 : 1;
 }
 
-// Parses a whole document; its top level must be a mapping.
+// The line of the `---` that starts a file's second YAML document (a first `---` before any
+// content opens the first one), or 0.
+inline int second_document_line(const std::string& yaml_text) {
+  int line = 0;
+  bool content = false;
+  std::size_t start = 0;
+  while (start <= yaml_text.size()) {
+    const std::size_t end = std::min(yaml_text.find('\n', start), yaml_text.size());
+    const std::string text = yaml_text.substr(start, end - start);
+    ++line;
+    const bool marker = text.rfind("---", 0) == 0 &&
+                        (text.size() == 3 || text[3] == ' ' || text[3] == '\t' || text[3] == '\r');
+    if (marker && content) return line;
+    const std::size_t first = text.find_first_not_of(" \t\r");
+    if (!marker && first != std::string::npos && text[first] != '#') content = true;
+    if (marker) content = true;  // `--- value` or a first marker: what follows is the document
+    start = end + 1;
+  }
+  return 0;
+}
+
+// yaml-cpp keeps a key given twice and node[key] finds the first, so the second value would be
+// ignored while the file shows it: every mapping's keys must be distinct, at any depth.
+inline void reject_duplicate_keys(const YAML::Node& node, const std::string& path,
+                                  const std::string& file_label, int depth = 0) {
+  if (depth > 64) throw InputError(file_label, line_of(node), path + ": nested too deeply");
+  if (node.IsMap()) {
+    std::vector<std::pair<std::string, int>> seen;
+    for (const auto& pair : node) {
+      const std::string key = pair.first.IsScalar() ? pair.first.Scalar() : "?";
+      const std::string field = path.empty() ? key : path + "." + key;
+      if (pair.first.IsScalar()) {
+        const int line = line_of(pair.first);
+        for (const auto& [other, other_line] : seen) {
+          if (other == key)
+            throw InputError(file_label, line,
+                             field + ": given twice (first at line " +
+                                 std::to_string(other_line) + "): a key may appear once");
+        }
+        seen.emplace_back(key, line);
+      }
+      reject_duplicate_keys(pair.second, field, file_label, depth + 1);
+    }
+  } else if (node.IsSequence()) {
+    int i = 0;
+    for (const auto& item : node)
+      reject_duplicate_keys(item, path + "[" + std::to_string(i++) + "]", file_label, depth + 1);
+  }
+}
+
+// Parses a whole file: one YAML document (a second one, after `---`, would be ignored), keys
+// given once, and a mapping at the top level.
 inline YAML::Node load_document(const std::string& yaml_text, const std::string& file_label) {
-  YAML::Node root;
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(yaml_text);
+    documents = YAML::LoadAll(yaml_text);
   } catch (const YAML::ParserException& e) {
     throw InputError(
         file_label, e.mark.line + 1,
         "YAML syntax error at column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
+  if (documents.size() > 1) {
+    const int line = second_document_line(yaml_text);
+    throw InputError(file_label, line > 0 ? line : line_of(documents[1]),
+                     "a second YAML document starts here ('---'): a file holds one document, "
+                     "and the rest would be ignored");
+  }
+  const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   if (!root.IsMap()) throw InputError(file_label, 1, "expected a mapping at the top level");
+  reject_duplicate_keys(root, "", file_label);
   return root;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "tss/environment/environment.hpp"
+#include "tss/io/input_error.hpp"
 #include "tss/io/model_registry.hpp"
 
 namespace tss::io {
@@ -42,5 +43,27 @@ JsonReport analysis_report(const ModelSource& source, double speed_mps, bool hea
 // section), checked as a maneuver's is: InputError at the key.
 env::Environment load_environment_file(const std::string& path);
 env::Environment parse_environment(const std::string& yaml_text, const std::string& file_label);
+
+// The same with where the section is (the file and its line), for errors about it.
+struct EnvironmentFile {
+  env::Environment environment;
+  std::string path;
+  int line = 1;
+};
+EnvironmentFile read_environment_file(const std::string& path);
+
+// The reports above are given an environment without its file: a model that cannot fly it is
+// an InputError at this label and line 0. located_at_file re-throws such an error at the file's
+// section (`tss_inverse trim --environment F`: "F:LINE: environment: ...").
+inline constexpr const char* kUnlocatedEnvironment = "environment";
+template <typename Report>
+auto located_at_file(const EnvironmentFile* file, Report&& report) {
+  try {
+    return report();
+  } catch (const InputError& e) {
+    if (!file || e.file() != kUnlocatedEnvironment || e.line() != 0) throw;
+    throw InputError(file->path, file->line, e.message());
+  }
+}
 
 }  // namespace tss::io

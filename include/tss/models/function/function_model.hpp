@@ -5,18 +5,25 @@
 // package's model=obj, a simulator's callback). The solvers are compiled once for each size in
 // FunctionModelSizes (tss/models/function/compiled.hpp).
 //
+// It sees the environment when it is given x_dot = f(x, u, air) too (the air at the aircraft:
+// environment/local_air.hpp); without it, it flies calm ISA sea-level air only and says so
+// (environment_problem), as any model without derivative(x, u, air).
+//
 // The function is foreign code, so its failures are stopped here rather than inside the
 // solvers: an exception it throws, or a derivative that is not finite, becomes a
 // std::runtime_error naming the entry, which inverse::solve reports as status `aborted` with
 // the message (and trim as `aborted`), never a crash or a silent NaN.
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "tss/core/number_text.hpp"
 #include "tss/core/state.hpp"
+#include "tss/environment/environment.hpp"
+#include "tss/environment/local_air.hpp"
 #include "tss/model/control_limits.hpp"
 #include "tss/model/trim_guess.hpp"
 
@@ -29,15 +36,19 @@ class FunctionModel {
   static constexpr int kStateSize = N;
   using State = core::StateVector<double, N>;
   using DerivativeFunction = std::function<State(const State& x, const core::Control& u)>;
+  using AirDerivativeFunction =
+      std::function<State(const State& x, const core::Control& u, const env::LocalAir& air)>;
   using TrimGuessFunction = std::function<TrimGuess<N>(double speed_mps)>;
 
   // trim_guess empty: trim starts from level attitude, mid-range controls and zero internal
-  // states (model/trim.hpp's default).
+  // states (model/trim.hpp's default). derivative_in_air empty: calm ISA sea-level air only;
+  // given, it is what a flight in an environment calls, and `derivative` stays the calm one.
   FunctionModel(std::string name, ControlLimits limits, DerivativeFunction derivative,
-                TrimGuessFunction trim_guess = {})
+                TrimGuessFunction trim_guess = {}, AirDerivativeFunction derivative_in_air = {})
       : name_(std::move(name)),
         limits_(limits),
         derivative_(std::move(derivative)),
+        derivative_in_air_(std::move(derivative_in_air)),
         trim_guess_(std::move(trim_guess)) {}
 
   const std::string& name() const { return name_; }
@@ -49,6 +60,19 @@ class FunctionModel {
     const State x_dot = derivative_(x, u);
     if (!x_dot.allFinite()) throw std::runtime_error(not_finite_message(x_dot, x, u));
     return x_dot;
+  }
+  State derivative(const State& x, const core::Control& u, const env::LocalAir& air) const {
+    if (!derivative_in_air_) return derivative(x, u);  // calm air (environment_problem)
+    const State x_dot = derivative_in_air_(x, u, air);
+    if (!x_dot.allFinite()) throw std::runtime_error(not_finite_message(x_dot, x, u));
+    return x_dot;
+  }
+  bool sees_environment() const { return static_cast<bool>(derivative_in_air_); }
+  std::optional<std::string> environment_problem(const env::Environment&) const {
+    if (sees_environment()) return std::nullopt;
+    return std::string(
+        "this model does not see the environment (it has no derivative(x, u, air)): it flies in "
+        "calm ISA sea-level air out of ground effect only");
   }
 
   TrimGuess<N> initial_trim_guess(double speed_mps) const {
@@ -79,6 +103,7 @@ class FunctionModel {
   std::string name_;
   ControlLimits limits_;
   DerivativeFunction derivative_;
+  AirDerivativeFunction derivative_in_air_;
   TrimGuessFunction trim_guess_;
 };
 
