@@ -85,6 +85,7 @@ add_library(tss_inverse_core
   src/hq/spectral_estimate.cpp
   src/hq/frequency_response.cpp
   src/hq/stabilizer.cpp
+  src/hq/pilot_stick.cpp
   src/sim/cvode_integrator.cpp
   src/sim/tracking_feedback.cpp)
 add_library(tss_inverse::core ALIAS tss_inverse_core)
@@ -112,7 +113,7 @@ set_target_properties(tss_inverse_models PROPERTIES POSITION_INDEPENDENT_CODE ON
 # tss_inverse::io: maneuver and model files, expressions, tables, CSV and JSON output.
 add_library(tss_inverse_io ${TSS_INPUT_SOURCES} src/io/run_output.cpp src/io/mte_report.cpp src/io/agility.cpp src/io/solve_maneuver.cpp
   src/io/trim_report.cpp src/io/hq_report.cpp src/io/response_type_file.cpp src/io/hq_levels_file.cpp
-  src/io/hq_sweep.cpp)
+  src/io/hq_sweep.cpp src/io/pilot_stick_report.cpp)
 add_library(tss_inverse::io ALIAS tss_inverse_io)
 target_link_libraries(tss_inverse_io
   PUBLIC tss_inverse_models

@@ -45,7 +45,8 @@ set(TSS_TEST_SOURCES
   test_cli_saturation.cpp
   test_hq_criteria.cpp
   test_tracking_feedback.cpp
-  test_input_file_rules.cpp)
+  test_input_file_rules.cpp
+  test_pilot_stick.cpp)
 
 add_executable(tss_tests ${TSS_TEST_SOURCES})
 target_link_libraries(tss_tests PRIVATE tss_inverse::tss_inverse GTest::gtest_main

@@ -10,6 +10,7 @@ import pytest
 
 import tss_inverse
 import tss_inverse._paths
+from conftest import ROOT
 
 
 class LaggedRollAxis:
@@ -138,3 +139,31 @@ def test_levels_come_with_their_marks_and_a_users_file_is_read(tmp_path):
                  "     source: s, boundaries: {level_1: [[0, 0.2]], level_2: null}}\n")
     with pytest.raises(ValueError, match=r"strict\.yaml:3: .*level_1: expected a list of at least two"):
         tss_inverse.hq("bo105", boundaries=f)
+
+
+def test_the_pilot_stick_is_the_command_models_inverse_of_the_flown_attitude():
+    # Recomputed from the CSV by the definition (ACAH: stick = (phi'' + 2 zeta w phi' +
+    # w^2 (phi - phi_0)) / (K w^2)) with NumPy's finite differences, independently of the
+    # library's spline; a stick wrong by a factor of 2 is far outside the tolerance.
+    w, zeta, gain = 3.0, 0.75, 0.4
+    side_step = ROOT / "data" / "maneuvers" / "side_step.yaml"
+    r = tss_inverse.solve(side_step, {"response_type.roll": {
+        "type": "attitude", "natural_frequency_rad_s": w, "damping": zeta,
+        "attitude_per_stick_rad": gain}})
+    assert r.ok, r.message
+    table = r.to_dataframe()
+    t, phi = table["t"].to_numpy(), np.radians(table["phi_deg"].to_numpy())
+    d1 = np.gradient(phi, t, edge_order=2)
+    d2 = np.gradient(d1, t, edge_order=2)
+    expected = (d2 + 2 * zeta * w * d1 + w * w * (phi - phi[0])) / (gain * w * w)
+    stick = table["stick_lateral"].to_numpy()
+    inner = slice(10, -10)
+    assert np.max(np.abs(stick)) > 0.05
+    assert np.max(np.abs(stick[inner] - expected[inner])) < 0.02 * np.max(np.abs(stick))
+    report = r.report["pilot_stick"]["axes"]["stick_lateral"]
+    assert report["command_model"] == "attitude (ACAH)"
+    assert report["peak_deflection"] == pytest.approx(np.max(np.abs(stick)), abs=1e-6)
+    # Without the section: no stick columns, the same flight.
+    plain = tss_inverse.solve(side_step)
+    assert "stick_lateral" not in plain.to_dataframe().columns
+    assert np.array_equal(plain.to_dataframe()["delta_A"], table["delta_A"])

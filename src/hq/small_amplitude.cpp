@@ -20,6 +20,12 @@ const char* SmallAmplitudeOptions::check() const {
         return problem;
   if (response_types.heave)
     if (const char* problem = hq::check(*response_types.heave)) return problem;
+  for (const auto* axis : {&response_types.lateral, &response_types.longitudinal})
+    if (*axis)
+      if (const char* problem = hq::check(**axis)) return problem;
+  if ((response_types.lateral && response_types.roll) ||
+      (response_types.longitudinal && response_types.pitch))
+    return "an axis has both an attitude-axis command model and a translational rate command";
   if (!(heave_fit_duration_s > 0.0)) return "heave_fit_duration_s must be positive";
   if (!(heave_sample_interval_s > 0.0) || heave_sample_interval_s > heave_fit_duration_s)
     return "heave_sample_interval_s must be positive and at most heave_fit_duration_s";
@@ -70,6 +76,17 @@ AxisCriteria axis_criteria(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, i
   return axis;
 }
 
+// A stick commanding a translational rate has no attitude command model: the attitude criteria
+// do not apply (ADS-33 judges a TRC by its translational rate response; no boundary is shipped).
+AxisCriteria translational_rate_axis() {
+  AxisCriteria axis;
+  axis.source = "translational rate command (TRC) model";
+  axis.bandwidth.undefined_because =
+      "a translational rate command: the stick commands a ground speed, and the attitude "
+      "bandwidth and phase delay criteria do not apply to it";
+  return axis;
+}
+
 // Responses of the state x' = A x + B e_control to a unit step of `control` from x = 0, sampled
 // every `interval` s up to `duration` s (RK4, 10 steps per sample; the linear system's fastest
 // modes at hover are far slower than 1000 rad/s).
@@ -116,8 +133,11 @@ SmallAmplitudeCriteria small_amplitude_criteria(const Eigen::MatrixXd& A, const 
     throw std::invalid_argument("small_amplitude_criteria: A must be n x n (n >= 12), B n x 4");
   const auto& types = options.response_types;
   SmallAmplitudeCriteria r;
-  r.roll = axis_criteria(A, B, core::kPhi, core::kDeltaA, types.roll, options);
-  r.pitch = axis_criteria(A, B, core::kTheta, core::kDeltaB, types.pitch, options);
+  r.roll = types.lateral ? translational_rate_axis()
+                         : axis_criteria(A, B, core::kPhi, core::kDeltaA, types.roll, options);
+  r.pitch = types.longitudinal
+                ? translational_rate_axis()
+                : axis_criteria(A, B, core::kTheta, core::kDeltaB, types.pitch, options);
   r.yaw = axis_criteria(A, B, core::kPsi, core::kDeltaP, types.yaw, options);
 
   const double delay = options.equivalent_delay_s;
@@ -152,9 +172,9 @@ SmallAmplitudeCriteria small_amplitude_criteria(const Eigen::MatrixXd& A, const 
   }
   r.heave = fit_heave_response(t, hdot);
 
-  if (types.roll || types.pitch || types.yaw || types.heave) {
+  if (!types.empty()) {
     r.coupling.note = "response types: under ideal model following the axes are decoupled";
-    if (types.roll || types.pitch) return r;
+    if (types.roll || types.pitch || types.lateral || types.longitudinal) return r;
   }
   const Response roll_on = bare_airframe_response(A, B, core::kPhi, core::kDeltaA, delay);
   const Response pitch_off_roll = bare_airframe_response(A, B, core::kTheta, core::kDeltaA, delay);

@@ -10,6 +10,7 @@
 
 #include "control_limits_field.hpp"
 #include "environment_section.hpp"
+#include "response_type_section.hpp"
 #include "solver_section.hpp"
 #include "text_file.hpp"
 #include "trajectory_table.hpp"
@@ -306,7 +307,9 @@ Maneuver parse_maneuver_document(const YAML::Node& root, const std::string& file
                                  const ModelSource* given_model) {
   const Context c{detail::FieldReader{file_label}, base_directory};
   c.r.reject_unknown_keys(
-      root, {"name", "model", "trajectory", "constraint", "environment", "solver", "output", "mte"},
+      root,
+      {"name", "model", "trajectory", "constraint", "environment", "solver", "output", "mte",
+       "response_type"},
       "");
 
   Maneuver m;
@@ -397,6 +400,8 @@ Maneuver parse_maneuver_document(const YAML::Node& root, const std::string& file
       c.r.fail(root["environment"], "environment: " + *problem + " (model " + m.model.name() + ")");
   }
   read_mte_section(c, root, builtin, builtin_parameters, m);
+  if (root["response_type"])
+    m.response_type = detail::read_response_type_section(c.r, root["response_type"]);
   if (root["output"]) {
     c.r.reject_unknown_keys(root["output"], {"csv"}, "output");
     if (root["output"]["csv"]) m.csv_path = root["output"]["csv"].Scalar();

@@ -1,6 +1,7 @@
 // The response_type section (response_type_file.hpp).
 #include "tss/io/response_type_file.hpp"
 
+#include "response_type_section.hpp"
 #include "text_file.hpp"
 #include "yaml_fields.hpp"
 
@@ -38,13 +39,81 @@ hq::CommandModel read_command_model(const detail::FieldReader& r, const YAML::No
     if (const char* problem = hq::check(c)) r.fail(node, field + ": " + problem);
     model = c;
   } else {
-    r.fail(type, field + ".type: expected " + std::string(rate_only ? "rate" : "rate or attitude") +
+    r.fail(type, field + ".type: expected " +
+                     std::string(rate_only ? "rate" : "rate, attitude or translational_rate") +
                      ", got '" + name + "'");
   }
   return model;
 }
 
+hq::VerticalRateCommand read_heave(const detail::FieldReader& r, const YAML::Node& node,
+                                   const std::string& field) {
+  if (!node.IsMap()) r.fail(node, field + ": expected a mapping with a type");
+  const YAML::Node type = r.require(node, "type", field + ".type");
+  if (!type.IsScalar() || type.Scalar() != "rate")
+    r.fail(type, field + ".type: expected rate (a vertical rate command), got '" +
+                     (type.IsScalar() ? type.Scalar() : std::string()) + "'");
+  r.reject_unknown_keys(node, {"type", "time_constant_s", "climb_rate_per_stick_mps"}, field);
+  hq::VerticalRateCommand c;
+  c.time_constant_s = r.positive(r.require(node, "time_constant_s", field + ".time_constant_s"),
+                                 field + ".time_constant_s");
+  if (node["climb_rate_per_stick_mps"])
+    c.climb_rate_per_stick_mps =
+        r.number(node["climb_rate_per_stick_mps"], field + ".climb_rate_per_stick_mps");
+  if (const char* problem = hq::check(c)) r.fail(node, field + ": " + problem);
+  return c;
+}
+
+hq::TranslationalRateCommand read_translational_rate(const detail::FieldReader& r,
+                                                     const YAML::Node& node,
+                                                     const std::string& field) {
+  r.reject_unknown_keys(node, {"type", "time_constant_s", "speed_per_stick_mps"}, field);
+  hq::TranslationalRateCommand c;
+  c.time_constant_s = r.positive(r.require(node, "time_constant_s", field + ".time_constant_s"),
+                                 field + ".time_constant_s");
+  if (node["speed_per_stick_mps"])
+    c.speed_per_stick_mps = r.number(node["speed_per_stick_mps"], field + ".speed_per_stick_mps");
+  if (const char* problem = hq::check(c)) r.fail(node, field + ": " + problem);
+  return c;
+}
+
+bool is_translational_rate(const YAML::Node& node) {
+  return node.IsDefined() && node.IsMap() && node["type"] && node["type"].IsScalar() &&
+         node["type"].Scalar() == "translational_rate";
+}
+
 }  // namespace
+
+namespace detail {
+
+ResponseTypeSection read_response_type_section(const FieldReader& r, const YAML::Node& section) {
+  if (!section.IsMap()) r.fail(section, "response_type: expected a mapping of axes");
+  r.reject_unknown_keys(section, {"equivalent_delay_s", "roll", "pitch", "yaw", "heave"},
+                        "response_type");
+  ResponseTypeSection s;
+  if (section["equivalent_delay_s"]) {
+    const double d = r.number(section["equivalent_delay_s"], "response_type.equivalent_delay_s");
+    if (d < 0.0)
+      r.fail(section["equivalent_delay_s"],
+             "response_type.equivalent_delay_s: must not be negative");
+    s.equivalent_delay_s = d;
+  }
+  // roll and pitch: rate, attitude (ACAH) or, in hover, translational_rate (TRC).
+  if (is_translational_rate(section["roll"]))
+    s.types.lateral = read_translational_rate(r, section["roll"], "response_type.roll");
+  else if (section["roll"])
+    s.types.roll = read_command_model(r, section["roll"], "response_type.roll", false);
+  if (is_translational_rate(section["pitch"]))
+    s.types.longitudinal = read_translational_rate(r, section["pitch"], "response_type.pitch");
+  else if (section["pitch"])
+    s.types.pitch = read_command_model(r, section["pitch"], "response_type.pitch", false);
+  if (section["yaw"])  // yaw: rate command with heading hold
+    s.types.yaw = read_command_model(r, section["yaw"], "response_type.yaw", true);
+  if (section["heave"]) s.types.heave = read_heave(r, section["heave"], "response_type.heave");
+  return s;
+}
+
+}  // namespace detail
 
 ResponseTypeSection parse_response_type_section(const std::string& yaml_text,
                                                 const std::string& file_label) {
@@ -52,26 +121,7 @@ ResponseTypeSection parse_response_type_section(const std::string& yaml_text,
     const YAML::Node root = detail::load_document(yaml_text, file_label);
     const detail::FieldReader r{file_label};
     if (!root.IsMap() || !root["response_type"]) r.fail(root, "no response_type section in the file");
-    const YAML::Node section = root["response_type"];
-    r.reject_unknown_keys(section, {"equivalent_delay_s", "roll", "pitch", "yaw", "heave"},
-                          "response_type");
-    ResponseTypeSection s;
-    if (section["equivalent_delay_s"]) {
-      const double d = r.number(section["equivalent_delay_s"], "response_type.equivalent_delay_s");
-      if (d < 0.0)
-        r.fail(section["equivalent_delay_s"], "response_type.equivalent_delay_s: must not be negative");
-      s.equivalent_delay_s = d;
-    }
-    if (section["roll"])
-      s.types.roll = read_command_model(r, section["roll"], "response_type.roll", false);
-    if (section["pitch"])
-      s.types.pitch = read_command_model(r, section["pitch"], "response_type.pitch", false);
-    if (section["yaw"])  // yaw: rate command with heading hold
-      s.types.yaw = read_command_model(r, section["yaw"], "response_type.yaw", true);
-    if (section["heave"])
-      s.types.heave = std::get<hq::RateCommand>(
-          read_command_model(r, section["heave"], "response_type.heave", true));
-    return s;
+    return detail::read_response_type_section(r, root["response_type"]);
   });
 }
 

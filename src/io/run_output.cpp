@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "mte_json.hpp"
+#include "pilot_stick_report.hpp"
 #include "tss/core/units.hpp"
 #include "tss/inverse/run_air.hpp"
 #include "tss/inverse/summary.hpp"
@@ -143,6 +144,11 @@ RunTable run_table(const RunDescription& run) {
     }
   }
 
+  // With response types: the pilot's stick through their command models (-1..1).
+  const std::optional<hq::PilotStick> stick = detail::pilot_stick_of(run);
+  if (stick)
+    for (const hq::StickAxis& axis : stick->axes) column(axis.column, kPlain);
+
   table.values.reserve(r.flown.time_s.size() * table.columns.size());
   auto add = [&](double v) { table.values.push_back(v); };
   // One slow record per interval for the two-timescale method; none for LO.
@@ -199,6 +205,8 @@ RunTable run_table(const RunDescription& run) {
         add((power.torque_limit_Nm[k] - power.main_rotor_torque_Nm[k]) / 1000.0);
       }
     }
+    if (stick)
+      for (const hq::StickAxis& axis : stick->axes) add(axis.position[k]);
   }
   return table;
 }
@@ -286,6 +294,8 @@ std::string report_json(const RunDescription& run) {
   j["verification_ok"] = r.verification.ok;
   j["verification_message"] = r.verification.message;
   j["hq_metrics"] = detail::hq_object(hq_metrics_of(run));
+  if (const auto stick = detail::pilot_stick_of(run))
+    j["pilot_stick"] = detail::pilot_stick_object(*stick, run);
   if (const auto a = assess_mte(run)) j["mte"] = detail::mte_object(*a);
   const env::Environment& environment = run.maneuver->solver.environment;
   if (!environment.is_calm_standard())

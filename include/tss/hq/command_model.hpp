@@ -4,8 +4,12 @@
 // equivalent delay of actuators and rotor (a parameter: docs/hq.md).
 //   rate:      attitude / stick = K / (s (T s + 1))            (rate command, first order)
 //   attitude:  attitude / stick = K w^2 / (s^2 + 2 zeta w s + w^2)   (ACAH, second order)
-// K is the response per unit stick (rad/s, or rad, per fraction of travel); the bandwidth does
-// not depend on it.
+// K is the response at a full deflection of the stick from centre (stick 1; the stick runs -1 to
+// 1, centred at the trim): rad/s or rad; the bandwidth does not depend on it. Two more act on
+// the flight path rather than the attitude (docs/hq.md):
+//   vertical rate (heave):      climb rate / stick = K / (T s + 1)
+//   translational rate (TRC):   ground speed in heading axes / stick = K / (T s + 1)  (hover)
+#include <cmath>
 #include <complex>
 #include <string>
 #include <variant>
@@ -27,6 +31,18 @@ struct AttitudeCommand {
 
 using CommandModel = std::variant<RateCommand, AttitudeCommand>;
 
+struct VerticalRateCommand {
+  double time_constant_s = 2.5;
+  double climb_rate_per_stick_mps = 5.0;  // steady climb rate at a full collective deflection
+};
+
+// A translational rate command in hover: the pitch (longitudinal) or roll (lateral) stick
+// commands the ground speed along (across) the heading instead of an attitude.
+struct TranslationalRateCommand {
+  double time_constant_s = 3.0;
+  double speed_per_stick_mps = 5.0;  // steady ground speed at a full deflection
+};
+
 // nullptr when usable, else what is wrong (named as the response-type file names it).
 inline const char* check(const RateCommand& c) {
   if (!(c.time_constant_s > 0.0) || !std::isfinite(c.time_constant_s))
@@ -42,6 +58,21 @@ inline const char* check(const AttitudeCommand& c) {
     return "damping must be positive (0 is an undamped oscillator, no attitude hold)";
   if (!(c.attitude_per_stick_rad != 0.0) || !std::isfinite(c.attitude_per_stick_rad))
     return "attitude_per_stick_rad must be finite and nonzero";
+  return nullptr;
+}
+
+inline const char* check(const VerticalRateCommand& c) {
+  if (!(c.time_constant_s > 0.0) || !std::isfinite(c.time_constant_s))
+    return "time_constant_s must be positive";
+  if (!(c.climb_rate_per_stick_mps != 0.0) || !std::isfinite(c.climb_rate_per_stick_mps))
+    return "climb_rate_per_stick_mps must be finite and nonzero";
+  return nullptr;
+}
+inline const char* check(const TranslationalRateCommand& c) {
+  if (!(c.time_constant_s > 0.0) || !std::isfinite(c.time_constant_s))
+    return "time_constant_s must be positive";
+  if (!(c.speed_per_stick_mps != 0.0) || !std::isfinite(c.speed_per_stick_mps))
+    return "speed_per_stick_mps must be finite and nonzero";
   return nullptr;
 }
 

@@ -20,12 +20,15 @@
 
 namespace tss::hq {
 
-// The response type of each axis; an empty axis is the bare airframe's.
+// The response type of each axis; an empty axis is the bare airframe's. In hover the roll and
+// pitch sticks may command translational rates instead (lateral, longitudinal: TRC), with no
+// attitude command model on that axis.
 struct ResponseTypes {
   std::optional<CommandModel> roll, pitch, yaw;
-  std::optional<RateCommand> heave;  // vertical rate command: time constant
+  std::optional<VerticalRateCommand> heave;
+  std::optional<TranslationalRateCommand> lateral, longitudinal;
 
-  bool empty() const { return !roll && !pitch && !yaw && !heave; }
+  bool empty() const { return !roll && !pitch && !yaw && !heave && !lateral && !longitudinal; }
 };
 
 struct SmallAmplitudeOptions {

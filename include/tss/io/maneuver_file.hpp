@@ -8,6 +8,7 @@
 
 #include "tss/inverse/solve_options.hpp"
 #include "tss/io/model_registry.hpp"
+#include "tss/io/response_type_file.hpp"
 #include "tss/mte/performance_standard.hpp"
 #include "tss/trajectory/desired_trajectory.hpp"
 #include "tss/trajectory/kind.hpp"
@@ -41,6 +42,9 @@ struct Maneuver {
   inverse::SolveOptions solver;  // method, scheme and every solver setting
   std::string csv_path;          // output.csv (relative to the current directory), or ""
   std::optional<MteSetup> mte;   // an ADS-33 course (trajectory.kind ads33_*)
+  // The flight control system's response types: the pilot's stick through their command
+  // models is written with the flight (hq/pilot_stick.hpp); the solve is the same.
+  std::optional<ResponseTypeSection> response_type;
 
   // The trim speed the aerodynamics are taken about: model.trim_speed, else the trajectory's
   // initial airspeed.

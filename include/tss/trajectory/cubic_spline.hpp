@@ -1,6 +1,6 @@
 #pragma once
 // Natural cubic spline through (t_k, y_k): C2, for the `table` trajectory kind.
-#include <Eigen/Dense>
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -15,23 +15,31 @@ class CubicSpline final : public ScalarFunction {
     if (n < 2 || y_.size() != n) throw std::invalid_argument("spline needs two or more points");
     m_.assign(n, 0.0);  // second derivatives; natural ends
     if (n > 2) {
-      Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n - 2, n - 2);
-      Eigen::VectorXd b(n - 2);
+      // The tridiagonal system of the inner second derivatives, by the Thomas algorithm
+      // (O(n): a flight's thousands of samples as well as a table's rows).
+      std::vector<double> diagonal(n - 2), upper(n - 2), rhs(n - 2);
       for (std::size_t i = 1; i + 1 < n; ++i) {
         const double h0 = t_[i] - t_[i - 1], h1 = t_[i + 1] - t_[i];
-        A(i - 1, i - 1) = (h0 + h1) / 3.0;
-        if (i > 1) A(i - 1, i - 2) = h0 / 6.0;
-        if (i + 2 < n) A(i - 1, i) = h1 / 6.0;
-        b(i - 1) = (y_[i + 1] - y_[i]) / h1 - (y_[i] - y_[i - 1]) / h0;
+        diagonal[i - 1] = (h0 + h1) / 3.0;
+        upper[i - 1] = h1 / 6.0;
+        rhs[i - 1] = (y_[i + 1] - y_[i]) / h1 - (y_[i] - y_[i - 1]) / h0;
+        if (i > 1) {  // eliminate the sub-diagonal h0 / 6 with the row above
+          const double f = (h0 / 6.0) / diagonal[i - 2];
+          diagonal[i - 1] -= f * upper[i - 2];
+          rhs[i - 1] -= f * rhs[i - 2];
+        }
       }
-      const Eigen::VectorXd m = A.ldlt().solve(b);
-      for (std::size_t i = 1; i + 1 < n; ++i) m_[i] = m(i - 1);
+      for (std::size_t i = n - 2; i-- > 0;) {
+        const double next = i + 3 < n ? m_[i + 2] : 0.0;
+        m_[i + 1] = (rhs[i] - upper[i] * next) / diagonal[i];
+      }
     }
   }
 
   Derivatives3 eval(double t) const override {
-    std::size_t k = 0;
-    while (k + 2 < t_.size() && t > t_[k + 1]) ++k;
+    // The interval [t_k, t_k+1] holding t (the first for t <= t_1, the last beyond).
+    const auto above = std::lower_bound(t_.begin() + 1, t_.end() - 1, t);
+    const std::size_t k = static_cast<std::size_t>(above - t_.begin()) - 1;
     const double h = t_[k + 1] - t_[k];
     // Outside the table: straight on with the end slope. The natural ends have zero curvature,
     // so this stays C2 (the solvers look ahead past the last row, and start at the first).
