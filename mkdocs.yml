@@ -30,6 +30,7 @@ nav:
   - Results: results.md
   - Handling-qualities studies (ADS-33 MTEs): mte.md
   - "Predicted handling qualities: bandwidth, phase delay, heave": hq.md
+  - "The fleet's HQ report": hq-fleet/index.md
   - "The air: atmosphere, wind, ground effect": environment.md
   - "Models you bring: Python": python-models.md
   - Python API: python-api.md

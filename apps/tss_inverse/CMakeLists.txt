@@ -1,5 +1,5 @@
-add_executable(tss_inverse_app main.cpp analyze_command.cpp hq_command.cpp kinds_command.cpp mte_command.cpp run_command.cpp
-  trim_command.cpp
+add_executable(tss_inverse_app main.cpp analyze_command.cpp hq_command.cpp hq_report_page.cpp
+  kinds_command.cpp mte_command.cpp run_command.cpp trim_command.cpp
   validate_command.cpp)
 # Compiled in two batches (a unity build): every subcommand's file compiles CLI11, which is
 # header-only, and the same model headers, for a hundred lines of its own (docs/testing.md).

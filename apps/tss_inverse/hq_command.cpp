@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "exit_codes.hpp"
+#include "hq_report_page.hpp"
 #include "number_checks.hpp"
 #include "tss/core/units.hpp"
 #include "tss/io/hq_report.hpp"
@@ -109,10 +110,27 @@ int hq_command(int argc, char** argv) {
   app.add_option("--sweep-duration", sweep_duration_s, "the sweep's length, s (default 120)")
       ->check(positive());
   app.add_flag("--json", json, "machine-readable output");
+  std::string report_dir;
+  app.add_option("--report-dir", report_dir,
+                 "write the HQ report page here (index.md, index.html, PNG figures: the bare "
+                 "airframe and the response type, the charts, Bode plots, the ADS-33 courses; "
+                 "drawn by the Python package, docs/hq.md)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kUsage;
+  }
+  if (!report_dir.empty()) {
+    if (!environment_file.empty() || json || floor_rad_s > 0.0) {
+      std::fprintf(stderr, "error: --report-dir: takes no --environment, --json or "
+                           "--search-floor (the report is of calm ISA sea-level air)\n");
+      return kInvalidInput;
+    }
+    HqReportRequest request{model, report_dir, response_type_file, boundaries_file, {}, {}, true};
+    if (speed_kt >= 0.0) request.speed_kt = speed_kt;
+    if (speed_mps > 0.0) request.speed_kt = speed_mps / core::knots_to_mps(1.0);
+    if (delay_s >= 0.0) request.equivalent_delay_s = delay_s;
+    return hq_report_page(request);
   }
   try {
     hq::SmallAmplitudeOptions options;

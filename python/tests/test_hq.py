@@ -167,3 +167,70 @@ def test_the_pilot_stick_is_the_command_models_inverse_of_the_flown_attitude():
     plain = tss_inverse.solve(side_step)
     assert "stick_lateral" not in plain.to_dataframe().columns
     assert np.array_equal(plain.to_dataframe()["delta_A"], table["delta_A"])
+
+
+class _PageCheck(__import__("html.parser").parser.HTMLParser):
+    """Collects the page's images and checks that every element it opens is closed in order."""
+
+    VOID = {"meta", "img", "br", "hr", "link", "input"}
+
+    def __init__(self):
+        super().__init__()
+        self.open, self.images, self.problems = [], [], []
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "img":
+            self.images.append(dict(attrs).get("src"))
+        if tag not in self.VOID:
+            self.open.append(tag)
+
+    def handle_endtag(self, tag):
+        if not self.open or self.open[-1] != tag:
+            self.problems.append(f"</{tag}> closes {self.open[-1:] or 'nothing'}")
+        else:
+            self.open.pop()
+
+
+def _check_page(directory):
+    page = directory / "index.html"
+    checker = _PageCheck()
+    checker.feed(page.read_text(encoding="utf-8"))
+    assert checker.problems == [] and checker.open == [], (checker.problems, checker.open)
+    assert len(checker.images) >= 5
+    for name in checker.images:
+        figure = directory / name
+        assert figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", name  # a PNG, not a stub
+    markdown = (directory / "index.md").read_text(encoding="utf-8")
+    for name in checker.images:
+        assert f"]({name})" in markdown
+    return page.read_text(encoding="utf-8")
+
+
+def test_the_hq_report_page_is_valid_html_with_its_figures(tmp_path):
+    # The page's numbers are hq()'s: the roll bandwidth of the bare airframe at hover, and the
+    # response type's command model beside it.
+    response_type = ROOT / "examples" / "hq" / "acah_response_types.yaml"
+    page = tss_inverse.hq_report("bo105_nonlinear", tmp_path / "report",
+                                 response_types=[response_type], courses=False)
+    text = _check_page(tmp_path / "report")
+    roll = tss_inverse.hq("bo105_nonlinear", equivalent_delay_s=0.1)["bandwidth"]["roll"]
+    assert f"{roll['omega_bw_rad_s']:.3f}" in text
+    assert "attitude command (ACAH) model" in text and "NOT CERTIFICATION DATA" in text
+    assert page == tmp_path / "report" / "index.html"
+
+
+def test_the_command_writes_the_hq_report_through_the_package(tmp_path):
+    import os
+    import sys
+    done = subprocess.run([str(tss_inverse._paths.COMMAND), "hq", "bo105", "--report-dir",
+                           str(tmp_path / "page")], capture_output=True, text=True,
+                          env={**os.environ, "TSS_PYTHON": sys.executable}, check=False)
+    assert done.returncode == 0, done.stderr
+    text = _check_page(tmp_path / "page")
+    assert "ADS-33 courses" in text and "ads33_pirouette" in text
+    # Without an interpreter that has the package, the command says how to get it (exit 2).
+    missing = subprocess.run([str(tss_inverse._paths.COMMAND), "hq", "bo105", "--report-dir",
+                              str(tmp_path / "none")], capture_output=True, text=True,
+                             env={**os.environ, "TSS_PYTHON": "/nonexistent/python"},
+                             check=False)
+    assert missing.returncode == 2 and "TSS_PYTHON" in missing.stderr

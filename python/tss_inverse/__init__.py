@@ -18,6 +18,7 @@ from . import _core
 from ._core import Air
 from ._paths import DATA_DIR
 from .commands import CommandFailed, analyze, hq, trim
+from .hq_report import hq_report
 from .kinds import KindParameter, TrajectoryKind, trajectory_kinds
 from .mte import agility_study, min_time
 from .result import CONTROL_NAMES, STATE_NAMES, Result
@@ -29,7 +30,8 @@ _core.set_data_directory(str(DATA_DIR))
 
 __all__ = [
     "Air", "CONTROL_NAMES", "CommandFailed", "DATA_DIR", "KindParameter", "Result", "STATE_NAMES",
-    "TrajectoryKind", "agility_study", "analyze", "hq", "min_time", "solve", "solve_many", "sweep",
+    "TrajectoryKind", "agility_study", "analyze", "hq", "hq_report", "min_time", "solve",
+    "solve_many", "sweep",
     "trajectory_kinds", "trim",
 ]
 __version__ = "0.1.0"

@@ -1,4 +1,5 @@
 """python -m tss_inverse sweep SWEEP.yaml [--scheduler ADDRESS] [-o table.csv|.parquet]
+python -m tss_inverse hq-report MODEL --report-dir DIR [...]   (tss_inverse/hq_report.py)
 
 A sweep file names a maneuver (relative to the sweep file) and its cases:
 
@@ -95,6 +96,23 @@ def write_table(table, path: str) -> None:
         table.to_csv(path, index=False)
 
 
+def _hq_report(args: argparse.Namespace) -> int:
+    from .commands import CommandFailed
+    from .hq_report import KNOT_MPS, hq_report
+
+    try:
+        page = hq_report(args.model, args.report_dir,
+                         speeds_mps=[kt * KNOT_MPS for kt in (args.speed_kt or [0.0])],
+                         response_types=args.response_type,
+                         equivalent_delay_s=args.equivalent_delay, boundaries=args.boundaries,
+                         sweep=not args.no_sweep, courses=not args.no_courses)
+    except (ValueError, OSError, CommandFailed) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    print(f"wrote {page}")
+    return 0
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m tss_inverse")
     commands = parser.add_subparsers(dest="command", required=True)
@@ -104,7 +122,21 @@ def main(argv=None) -> int:
     sweep_parser.add_argument("--threads", type=int, help="local threads (default: one per core)")
     sweep_parser.add_argument("-o", "--output", help="table.csv or table.parquet "
                                                      "(default: the sweep file's stem + .csv)")
+    report_parser = commands.add_parser("hq-report", help="an aircraft's HQ report page")
+    report_parser.add_argument("model", help="a built-in model name or a model file")
+    report_parser.add_argument("--report-dir", required=True, help="where index.html goes")
+    report_parser.add_argument("--speed-kt", type=float, action="append",
+                               help="a flight condition (repeatable; default hover)")
+    report_parser.add_argument("--response-type", action="append", default=[],
+                               help="a response-type file, a configuration (repeatable)")
+    report_parser.add_argument("--equivalent-delay", type=float, default=0.1,
+                               help="s of actuators and rotor (default 0.1)")
+    report_parser.add_argument("--boundaries", help="a Level boundaries file")
+    report_parser.add_argument("--no-sweep", action="store_true", help="no Bode plots")
+    report_parser.add_argument("--no-courses", action="store_true", help="no ADS-33 courses")
     args = parser.parse_args(argv)
+    if args.command == "hq-report":
+        return _hq_report(args)
     output = args.output or os.path.splitext(os.path.basename(args.sweep_file))[0] + ".csv"
     client = None
     try:
