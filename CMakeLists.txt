@@ -51,6 +51,8 @@ set(TSS_INPUT_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/yaml_overrides.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/text_file.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/trajectory_table.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/response_type_file.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/hq_levels_file.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/trajectory/expression_function.cpp)
 
 include(GNUInstallDirs)
@@ -112,7 +114,7 @@ set_target_properties(tss_inverse_models PROPERTIES POSITION_INDEPENDENT_CODE ON
 
 # tss_inverse::io: maneuver and model files, expressions, tables, CSV and JSON output.
 add_library(tss_inverse_io ${TSS_INPUT_SOURCES} src/io/run_output.cpp src/io/mte_report.cpp src/io/agility.cpp src/io/solve_maneuver.cpp
-  src/io/trim_report.cpp src/io/hq_report.cpp src/io/response_type_file.cpp src/io/hq_levels_file.cpp
+  src/io/trim_report.cpp src/io/hq_report.cpp
   src/io/hq_sweep.cpp src/io/pilot_stick_report.cpp)
 add_library(tss_inverse::io ALIAS tss_inverse_io)
 target_link_libraries(tss_inverse_io

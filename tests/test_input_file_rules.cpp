@@ -67,9 +67,14 @@ TEST(InputFileRules, ASecondYamlDocumentIsAnError) {
   EXPECT_EQ(error_with("---\nsolver: {method: lo}\n"),
             "m.yaml:12: a second YAML document starts here ('---'): a file holds one document, "
             "and the rest would be ignored");
-  // Broken YAML after it, which was ignored too, is now a syntax error at its line.
-  EXPECT_NE(error_with("---\n: [\n").find("m.yaml:14: YAML syntax error"), std::string::npos)
+  // Broken YAML after it, which was ignored too, is the same error (it is not parsed).
+  EXPECT_NE(error_with("---\n: [\n").find("m.yaml:12: a second YAML document"), std::string::npos)
       << error_with("---\n: [\n");
+  // A line starting with ',' (yaml-cpp's LoadAll loops on it without end): refused at once.
+  EXPECT_NE(test::parse_error_of(", zero sideslip.\nname: x\n")
+                .find("m.yaml:1: expected a mapping at the top level"),
+            std::string::npos)
+      << test::parse_error_of(", zero sideslip.\nname: x\n");
   // A `---` opening the one document (after comments) is YAML's own and fine.
   EXPECT_EQ(test::parse_error_of("# a comment\n---\n" + std::string(test::kValidManeuver)), "");
 }

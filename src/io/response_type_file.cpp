@@ -9,6 +9,20 @@ namespace tss::io {
 
 namespace {
 
+// A first-order command model (rate, vertical rate, translational rate): its time constant,
+// required, and its response per stick, `gain_key`, optional.
+template <typename Command>
+Command read_first_order(const detail::FieldReader& r, const YAML::Node& node,
+                         const std::string& field, const char* gain_key, double Command::*gain) {
+  r.reject_unknown_keys(node, {"type", "time_constant_s", gain_key}, field);
+  Command c;
+  c.time_constant_s = r.positive(r.require(node, "time_constant_s", field + ".time_constant_s"),
+                                 field + ".time_constant_s");
+  if (node[gain_key]) c.*gain = r.number(node[gain_key], field + "." + gain_key);
+  if (const char* problem = hq::check(c)) r.fail(node, field + ": " + problem);
+  return c;
+}
+
 // One axis's command model; heave accepts the rate type alone.
 hq::CommandModel read_command_model(const detail::FieldReader& r, const YAML::Node& node,
                                     const std::string& field, bool rate_only) {
@@ -17,14 +31,8 @@ hq::CommandModel read_command_model(const detail::FieldReader& r, const YAML::No
   const std::string name = type.IsScalar() ? type.Scalar() : "";
   hq::CommandModel model;
   if (name == "rate") {
-    r.reject_unknown_keys(node, {"type", "time_constant_s", "rate_per_stick_rad_s"}, field);
-    hq::RateCommand c;
-    c.time_constant_s = r.positive(r.require(node, "time_constant_s", field + ".time_constant_s"),
-                                   field + ".time_constant_s");
-    if (node["rate_per_stick_rad_s"])
-      c.rate_per_stick_rad_s = r.number(node["rate_per_stick_rad_s"], field + ".rate_per_stick_rad_s");
-    if (const char* problem = hq::check(c)) r.fail(node, field + ": " + problem);
-    model = c;
+    model = read_first_order(r, node, field, "rate_per_stick_rad_s",
+                             &hq::RateCommand::rate_per_stick_rad_s);
   } else if (name == "attitude" && !rate_only) {
     r.reject_unknown_keys(node, {"type", "natural_frequency_rad_s", "damping",
                                  "attitude_per_stick_rad"}, field);
@@ -53,28 +61,15 @@ hq::VerticalRateCommand read_heave(const detail::FieldReader& r, const YAML::Nod
   if (!type.IsScalar() || type.Scalar() != "rate")
     r.fail(type, field + ".type: expected rate (a vertical rate command), got '" +
                      (type.IsScalar() ? type.Scalar() : std::string()) + "'");
-  r.reject_unknown_keys(node, {"type", "time_constant_s", "climb_rate_per_stick_mps"}, field);
-  hq::VerticalRateCommand c;
-  c.time_constant_s = r.positive(r.require(node, "time_constant_s", field + ".time_constant_s"),
-                                 field + ".time_constant_s");
-  if (node["climb_rate_per_stick_mps"])
-    c.climb_rate_per_stick_mps =
-        r.number(node["climb_rate_per_stick_mps"], field + ".climb_rate_per_stick_mps");
-  if (const char* problem = hq::check(c)) r.fail(node, field + ": " + problem);
-  return c;
+  return read_first_order(r, node, field, "climb_rate_per_stick_mps",
+                          &hq::VerticalRateCommand::climb_rate_per_stick_mps);
 }
 
 hq::TranslationalRateCommand read_translational_rate(const detail::FieldReader& r,
                                                      const YAML::Node& node,
                                                      const std::string& field) {
-  r.reject_unknown_keys(node, {"type", "time_constant_s", "speed_per_stick_mps"}, field);
-  hq::TranslationalRateCommand c;
-  c.time_constant_s = r.positive(r.require(node, "time_constant_s", field + ".time_constant_s"),
-                                 field + ".time_constant_s");
-  if (node["speed_per_stick_mps"])
-    c.speed_per_stick_mps = r.number(node["speed_per_stick_mps"], field + ".speed_per_stick_mps");
-  if (const char* problem = hq::check(c)) r.fail(node, field + ": " + problem);
-  return c;
+  return read_first_order(r, node, field, "speed_per_stick_mps",
+                          &hq::TranslationalRateCommand::speed_per_stick_mps);
 }
 
 bool is_translational_rate(const YAML::Node& node) {

@@ -77,23 +77,23 @@ inline void reject_duplicate_keys(const YAML::Node& node, const std::string& pat
 }
 
 // Parses a whole file: one YAML document (a second one, after `---`, would be ignored), keys
-// given once, and a mapping at the top level.
+// given once, and a mapping at the top level. The second document is found in the text, not by
+// YAML::LoadAll, which loops without end on some broken input (a line starting with ','; the
+// fuzzer's find) and would parse what is refused anyway.
 inline YAML::Node load_document(const std::string& yaml_text, const std::string& file_label) {
-  std::vector<YAML::Node> documents;
+  if (const int line = second_document_line(yaml_text); line > 0) {
+    throw InputError(file_label, line,
+                     "a second YAML document starts here ('---'): a file holds one document, "
+                     "and the rest would be ignored");
+  }
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(yaml_text);
+    root = YAML::Load(yaml_text);
   } catch (const YAML::ParserException& e) {
     throw InputError(
         file_label, e.mark.line + 1,
         "YAML syntax error at column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
-  if (documents.size() > 1) {
-    const int line = second_document_line(yaml_text);
-    throw InputError(file_label, line > 0 ? line : line_of(documents[1]),
-                     "a second YAML document starts here ('---'): a file holds one document, "
-                     "and the rest would be ignored");
-  }
-  const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   if (!root.IsMap()) throw InputError(file_label, 1, "expected a mapping at the top level");
   reject_duplicate_keys(root, "", file_label);
   return root;
