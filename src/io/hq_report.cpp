@@ -11,6 +11,7 @@
 #include "tss/io/input_error.hpp"
 #include "tss/io/trim_report.hpp"
 #include "hq_sweep.hpp"
+#include "trim_air.hpp"
 #include "tss/models/compiled_models.hpp"  // the trim analysis compiled once
 
 namespace tss::io {
@@ -116,20 +117,9 @@ JsonReport hq_report(const ModelSource& source, double speed_mps,
       boundaries_file.empty() ? default_level_charts_path() : boundaries_file);
   // The shipped file by its name in the repository, not this machine's path to it.
   if (boundaries_file.empty()) charts.path = "data/hq/ads33e_small_amplitude.yaml (shipped)";
-  // A linear model's table is chosen at the airspeed: the ground speed less the steady wind.
-  const double airspeed = environment.airspeed_mps(core::Vector3<double>(speed_mps, 0.0, 0.0), 0.0);
-  const AnyModel any = make_any_model(source, airspeed);
-  std::optional<env::LocalAir> air;
-  if (!environment.is_calm_standard()) {
-    std::visit(
-        [&](const auto& m) {
-          if (const auto problem = model::environment_problem(m, environment))
-            throw InputError(kUnlocatedEnvironment, 0,
-                             "environment: " + *problem + " (model " + m.name() + ")");
-        },
-        any);
-    air = env::steady_air_at(environment, core::Vector3<double>::Zero());
-  }
+  const AnyModel any = make_any_model(source, detail::table_speed_mps(speed_mps, environment));
+  const std::optional<env::LocalAir> air =
+      std::visit([&](const auto& m) { return detail::trim_air(m, environment); }, any);
   const model::TrimRequest request{.speed_mps = speed_mps, .air = air};
   nlohmann::json j;
   j["model"] = source.name();

@@ -6,6 +6,7 @@
 
 #include "environment_section.hpp"
 #include "text_file.hpp"
+#include "trim_air.hpp"
 #include "tss/core/units.hpp"
 #include "tss/environment/air_field.hpp"
 #include "tss/io/input_error.hpp"
@@ -30,17 +31,6 @@ void add_trim_details(const Model& m, const model::StateOf<Model>& x, const core
   }
 }
 
-// The steady air of the environment at the origin, or none in calm ISA sea-level air; a model
-// that cannot fly the environment is an InputError.
-template <typename Model>
-std::optional<env::LocalAir> trim_air(const Model& m, const env::Environment& e) {
-  if (e.is_calm_standard()) return std::nullopt;
-  if (const auto problem = model::environment_problem(m, e))
-    throw InputError(kUnlocatedEnvironment, 0,
-                     "environment: " + *problem + " (model " + m.name() + ")");
-  return env::steady_air_at(e, core::Vector3<double>::Zero());
-}
-
 nlohmann::json air_json(const env::LocalAir& a) {
   return {{"density_kgpm3", a.air.density_kgpm3},
           {"density_ratio", a.air.density_ratio},
@@ -54,7 +44,7 @@ nlohmann::json air_json(const env::LocalAir& a) {
 
 template <typename Model>
 JsonReport trim_json(const Model& m, double speed_mps, const env::Environment& environment) {
-  model::TrimRequest request{.speed_mps = speed_mps, .air = trim_air(m, environment)};
+  model::TrimRequest request{.speed_mps = speed_mps, .air = detail::trim_air(m, environment)};
   if (request.airspeed_mps() < 1.0) request.condition = core::ExtraCondition::kHeading;
   model::BasicTrimResult<Model::kStateSize> t;
   try {
@@ -124,17 +114,11 @@ ModelSource load_named_model(const std::string& name_or_file) {
   return load_model_source_file(name_or_file);
 }
 
-namespace {
-// A linear model's table is chosen at the airspeed: the ground speed less the steady wind.
-double table_speed_mps(double speed_mps, const env::Environment& e) {
-  return e.airspeed_mps(core::Vector3<double>(speed_mps, 0.0, 0.0), 0.0);
-}
-}  // namespace
-
 JsonReport trim_report(const ModelSource& source, double speed_mps,
                        model::ConditionSelection selection, const env::Environment& environment) {
+  const double table_speed = detail::table_speed_mps(speed_mps, environment);
   return std::visit([&](const auto& m) { return trim_json(m, speed_mps, environment); },
-                    make_any_model(source, table_speed_mps(speed_mps, environment), selection));
+                    make_any_model(source, table_speed, selection));
 }
 
 namespace {
@@ -167,8 +151,8 @@ namespace {
 // The analysis of `source` at V in `e`; heading: outputs with heading, not sideslip.
 JsonReport analysis_json(const ModelSource& source, double V, bool heading,
                          const env::Environment& e) {
-  const io::AnyModel any = make_any_model(source, table_speed_mps(V, e));
-  const auto air = std::visit([&](const auto& model) { return trim_air(model, e); }, any);
+  const io::AnyModel any = make_any_model(source, detail::table_speed_mps(V, e));
+  const auto air = std::visit([&](const auto& model) { return detail::trim_air(model, e); }, any);
   const model::TrimRequest request{.speed_mps = V, .air = air};
   if (!heading && request.airspeed_mps() < 1.0) heading = true;  // sideslip undefined at hover
   const auto extra =
