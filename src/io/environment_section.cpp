@@ -187,9 +187,12 @@ void check_environment_along_path(const FieldReader& r, const YAML::Node& sectio
       }
     }
   }
-  if (e.wind.turbulence) {
-    // The turbulence's defaults come from the path (inverse/run_air.hpp), so their problems are
-    // found with it; the record this builds is a few thousand samples.
+  // The turbulence's defaults come from the path (inverse/run_air.hpp), so their problems are
+  // found with it; with both given there is nothing to check, and the record air_for_run builds
+  // (the solve builds it again) is not made here.
+  const bool takes_defaults =
+      e.wind.turbulence && (!e.wind.turbulence->height_m || !e.wind.turbulence->airspeed_mps);
+  if (takes_defaults) {
     const auto run = inverse::air_for_run(e, desired);
     if (!run.problem.empty()) r.fail(section["wind"]["turbulence"], run.problem);
   }
